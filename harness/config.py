@@ -1,0 +1,559 @@
+"""Scenario schema: typed, frozen, validated once, with a documented default and unit per field.
+
+A scenario YAML has the sections below; every field has a default, so the minimal file is
+
+.. code-block:: yaml
+
+    network: sumo_nets/grid.net.xml
+
+(``network: <ref>`` is shorthand for ``network: {file: <ref>}``; references are explained in
+:mod:`harness.sim.nets`). :func:`schema_table` renders all fields with defaults and units.
+
+Any problem -- YAML syntax, unknown key, wrong type, value out of range, missing file,
+unknown method name -- raises :class:`ConfigError` with the one-line message
+``<file>: <dotted.key>: <problem>``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import json
+import math
+import os
+import types
+import typing
+from collections.abc import Collection, Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Literal
+
+import yaml
+
+from harness.errors import ConfigError
+from harness.registry import Registry
+
+__all__ = [
+    "ConfigError",
+    "NetworkConfig",
+    "DemandConfig",
+    "SimulationConfig",
+    "RadarConfig",
+    "LinkBudgetConfig",
+    "PairingConfig",
+    "LocalizerConfig",
+    "Scenario",
+    "load_scenario",
+    "parse_scenario",
+    "scenario_hash",
+    "default_registries",
+    "schema_table",
+]
+
+
+def _f(default: Any, doc: str, *, unit: str = "", gt: float | None = None,
+       ge: float | None = None, le: float | None = None, lt: float | None = None,
+       method: bool = False) -> Any:
+    """A dataclass field with its documentation, unit and range in the metadata.
+
+    ``method=True`` marks a name looked up in a registry (see :func:`default_registries`).
+    """
+    meta = {"doc": doc, "unit": unit, "gt": gt, "ge": ge, "le": le, "lt": lt, "method": method}
+    if isinstance(default, (list, tuple)):
+        return field(default_factory=lambda: tuple(default), metadata=meta)
+    return field(default=default, metadata=meta)
+
+
+@dataclass(frozen=True)
+class NetworkConfig:
+    """The SUMO network."""
+
+    file: str = _f("", "network reference: sumo:<path under SUMO_HOME/tools>, or a path "
+                       "relative to the scenario file or the repo (required)")
+
+
+@dataclass(frozen=True)
+class DemandConfig:
+    """Traffic demand, generated deterministically from the simulation seed."""
+
+    kind: Literal["random_trips", "routes"] = _f(
+        "random_trips", "random_trips: randomTrips.py on the network; routes: route_files as given")
+    period_s: float = _f(1.0, "mean time between inserted trips (randomTrips --period)",
+                         unit="s", gt=0)
+    fringe_factor: float = _f(5.0, "weight of fringe edges as trip start/end (--fringe-factor)",
+                              ge=0)
+    min_distance_m: float = _f(0.0, "minimum straight-line trip distance (--min-distance)",
+                               unit="m", ge=0)
+    begin_s: float = _f(0.0, "first trip departure", unit="s", ge=0)
+    end_s: float | None = _f(None, "last trip departure; null = simulation.duration_s",
+                             unit="s", gt=0)
+    vehicle_class: str = _f("passenger", "SUMO vehicle class of the random trips")
+    validate: bool = _f(True, "drop trips with no route (randomTrips --validate)")
+    route_files: tuple[str, ...] = _f((), "route files for kind=routes (references like "
+                                          "network.file), copied into the run folder")
+
+
+@dataclass(frozen=True)
+class SimulationConfig:
+    """SUMO time stepping and the radar frame clock."""
+
+    duration_s: float = _f(300.0, "simulated time (SUMO end)", unit="s", gt=0)
+    step_length_s: float = _f(0.1, "SUMO step length", unit="s", gt=0, le=10)
+    frame_interval_s: float = _f(0.1, "time between radar frames; a multiple of step_length_s",
+                                 unit="s", gt=0)
+    warmup_s: float = _f(0.0, "simulated time before the first radar frame", unit="s", ge=0)
+    seed: int = _f(1, "root seed: SUMO --seed, demand, egos, phases, codes and noise derive "
+                      "from it", ge=0, lt=2**31)
+    time_to_teleport_s: float = _f(300.0, "SUMO --time-to-teleport; <= 0 disables teleports",
+                                   unit="s")
+
+
+@dataclass(frozen=True)
+class RadarConfig:
+    """PMCW radar of every vehicle (paper's defaults); the grid is the localizer's FFT grid."""
+
+    bandwidth_hz: float = _f(150e6, "chip rate = bandwidth (paper: 150 MHz)", unit="Hz", gt=0)
+    code_length: int = _f(50, "code length L (paper: 50); unambiguous delay L / bandwidth",
+                          ge=2)
+    num_antennas: int = _f(10, "receive ULA elements N (paper: 10)", ge=1)
+    grid: tuple[int, int] = _f((256, 256), "FFT search grid (M_tau, M_theta)", ge=1)
+    fov_deg: float = _f(120.0, "full field of view, centred on the heading", unit="deg",
+                        gt=0, le=180)
+    max_range_m: float = _f(50.0, "targets farther than this from the ego's radar are ignored",
+                            unit="m", gt=0)
+    min_range_m: float = _f(1.0, "targets nearer than this are ignored (radar equation "
+                                 "diverges)", unit="m", ge=0)
+    target_point: Literal["center", "rear", "front"] = _f(
+        "center", "a target vehicle's reference point: centre, rear or front bumper")
+
+
+@dataclass(frozen=True)
+class LinkBudgetConfig:
+    """Radar equation scaling: a reference target at a reference range has the stated SNR."""
+
+    reference_rcs_m2: float = _f(10.0, "RCS of the reference target", unit="m^2", gt=0)
+    reference_range_m: float = _f(20.0, "range of the reference target (bi-static: both legs)",
+                                  unit="m", gt=0)
+    snr_mono_db: float = _f(20.0, "mono-static per-sample SNR of the reference target",
+                            unit="dB")
+    snr_bi_db: float = _f(25.0, "bi-static per-sample SNR of the reference target", unit="dB")
+    target_rcs_m2: float = _f(10.0, "RCS of every target vehicle", unit="m^2", gt=0)
+    noise_var: float = _f(1.0, "noise variance sigma^2 per frequency-domain sample", gt=0)
+
+
+@dataclass(frozen=True)
+class PairingConfig:
+    """Egos and their cooperating transmitters."""
+
+    policy: str = _f("nearest", "pairing policy name (harness.frames.PAIRING_POLICIES)",
+                     method=True)
+    comm_range_m: float = _f(100.0, "V2V range: cooperators farther than this are not used",
+                             unit="m", gt=0)
+    max_egos: int | None = _f(None, "egos per frame: null = every vehicle, else a seeded "
+                                    "sample of at most this many", ge=1)
+
+
+@dataclass(frozen=True)
+class LocalizerConfig:
+    """Localizer methods by registry name."""
+
+    estimator: str = _f("fft", "delay/DOA estimator name", method=True)
+    association: str = _f("greedy", "mono/bi association name", method=True)
+    fusion: str = _f("amplitude", "fusion name (amplitude = paper eq. 29)", method=True)
+
+
+_SECTIONS = {
+    "network": NetworkConfig,
+    "demand": DemandConfig,
+    "simulation": SimulationConfig,
+    "radar": RadarConfig,
+    "link_budget": LinkBudgetConfig,
+    "pairing": PairingConfig,
+    "localizer": LocalizerConfig,
+}
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """A resolved scenario: all defaults filled, file references normalized.
+
+    Attributes
+    ----------
+    name : str
+        Scenario name (default: the YAML file's stem).
+    network, demand, simulation, radar, link_budget, pairing, localizer
+        The sections; see each class.
+    """
+
+    name: str = _f("", "scenario name; default the file name without .yaml")
+    network: NetworkConfig = field(default_factory=NetworkConfig)
+    demand: DemandConfig = field(default_factory=DemandConfig)
+    simulation: SimulationConfig = field(default_factory=SimulationConfig)
+    radar: RadarConfig = field(default_factory=RadarConfig)
+    link_budget: LinkBudgetConfig = field(default_factory=LinkBudgetConfig)
+    pairing: PairingConfig = field(default_factory=PairingConfig)
+    localizer: LocalizerConfig = field(default_factory=LocalizerConfig)
+
+    def to_dict(self) -> dict[str, Any]:
+        """The resolved scenario as plain JSON-able types (tuples become lists)."""
+        return json.loads(json.dumps(dataclasses.asdict(self)))
+
+    def scenario_hash(self) -> str:
+        """sha256 hex digest of the canonical JSON of :meth:`to_dict`."""
+        canonical = json.dumps(self.to_dict(), sort_keys=True, separators=(",", ":"),
+                               allow_nan=False)
+        return hashlib.sha256(canonical.encode()).hexdigest()
+
+    @property
+    def frame_every_steps(self) -> int:
+        """SUMO steps per radar frame."""
+        return round(self.simulation.frame_interval_s / self.simulation.step_length_s)
+
+
+def scenario_hash(scenario: Scenario) -> str:
+    """sha256 of the scenario's canonical JSON; see :meth:`Scenario.scenario_hash`."""
+    return scenario.scenario_hash()
+
+
+# --------------------------------------------------------------------------------------
+# Registries
+
+_LOCALIZER_REGISTRIES = {
+    # dotted key -> (module, attribute) of the registry that knows the names
+    "localizer.estimator": ("harness.localize.estimate", "ESTIMATORS"),
+    "localizer.association": ("harness.localize.associate", "ASSOCIATIONS"),
+    "localizer.fusion": ("harness.localize.fuse", "FUSIONS"),
+}
+
+
+def default_registries() -> dict[str, Registry | Collection[str]]:
+    """Registries that check the method names of a scenario, by dotted key.
+
+    The pairing policies come from :mod:`harness.frames`. The localizer's registries are
+    taken from their modules when those exist; until the localizer lands, its names are
+    only type-checked.
+    """
+    import importlib
+
+    from harness.frames import PAIRING_POLICIES
+
+    regs: dict[str, Registry | Collection[str]] = {"pairing.policy": PAIRING_POLICIES}
+    for key, (module, attr) in _LOCALIZER_REGISTRIES.items():
+        try:
+            regs[key] = getattr(importlib.import_module(module), attr)
+        except (ImportError, AttributeError):
+            pass
+    return regs
+
+
+# --------------------------------------------------------------------------------------
+# Validation
+
+
+class _Invalid(Exception):
+    """Internal: a problem at a dotted key, turned into a ConfigError with the file name."""
+
+    def __init__(self, key: str, problem: str) -> None:
+        super().__init__(key, problem)
+        self.key = key
+        self.problem = problem
+
+
+def _type_name(value: Any) -> str:
+    return "null" if value is None else type(value).__name__
+
+
+def _check_range(key: str, value: float, meta: Mapping[str, Any]) -> None:
+    gt, ge, le, lt = meta.get("gt"), meta.get("ge"), meta.get("le"), meta.get("lt")
+
+    def num(b: float) -> str:
+        return str(int(b)) if float(b).is_integer() else f"{b:g}"
+
+    lo = f"({num(gt)}" if gt is not None else f"[{num(ge)}" if ge is not None else None
+    hi = f"{num(le)}]" if le is not None else f"{num(lt)})" if lt is not None else None
+    ok = ((gt is None or value > gt) and (ge is None or value >= ge)
+          and (le is None or value <= le) and (lt is None or value < lt))
+    if ok:
+        return
+    if lo and hi:
+        raise _Invalid(key, f"must be in {lo}, {hi}, got {value!r}")
+    if lo:
+        raise _Invalid(key, f"must be {'>' if gt is not None else '>='} {lo[1:]}, got {value!r}")
+    raise _Invalid(key, f"must be {'<=' if le is not None else '<'} {hi[:-1]}, got {value!r}")
+
+
+def _convert(key: str, value: Any, tp: Any, meta: Mapping[str, Any]) -> Any:
+    """Check `value` against the annotation `tp`; return it in the field's type."""
+    origin = typing.get_origin(tp)
+    args = typing.get_args(tp)
+    if origin in (typing.Union, types.UnionType):
+        if value is None and type(None) in args:
+            return None
+        (inner,) = [a for a in args if a is not type(None)]
+        return _convert(key, value, inner, meta)
+    if origin is Literal:
+        if value not in args:
+            raise _Invalid(key, f"must be one of {', '.join(map(str, args))}, got {value!r}")
+        return value
+    if origin is tuple:
+        if not isinstance(value, (list, tuple)):
+            raise _Invalid(key, f"expected a list, got {_type_name(value)} {value!r}")
+        if len(args) == 2 and args[1] is Ellipsis:
+            return tuple(_convert(f"{key}[{i}]", v, args[0], meta) for i, v in enumerate(value))
+        if len(value) != len(args):
+            raise _Invalid(key, f"expected a list of {len(args)} items, got {len(value)}")
+        return tuple(_convert(f"{key}[{i}]", v, a, meta) for i, (v, a) in enumerate(zip(value, args)))
+    if tp is bool:
+        if not isinstance(value, bool):
+            raise _Invalid(key, f"expected true or false, got {_type_name(value)} {value!r}")
+        return value
+    if tp is int:
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise _Invalid(key, f"expected an integer, got {_type_name(value)} {value!r}")
+        _check_range(key, value, meta)
+        return value
+    if tp is float:
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise _Invalid(key, f"expected a number, got {_type_name(value)} {value!r}")
+        value = float(value)
+        if not math.isfinite(value):
+            raise _Invalid(key, f"must be finite, got {value!r}")
+        _check_range(key, value, meta)
+        return value
+    if tp is str:
+        if not isinstance(value, str):
+            raise _Invalid(key, f"expected a string, got {_type_name(value)} {value!r}")
+        return value
+    raise TypeError(f"unsupported schema type {tp!r} at {key}")  # a bug in the schema
+
+
+def _build(cls: type, raw: Any, prefix: str) -> Any:
+    """Instantiate dataclass `cls` from the mapping `raw`, checking every key."""
+    if raw is None:
+        raw = {}
+    if not isinstance(raw, Mapping):
+        raise _Invalid(prefix, f"expected a mapping, got {_type_name(raw)} {raw!r}")
+    hints = typing.get_type_hints(cls)
+    fields = {f.name: f for f in dataclasses.fields(cls)}
+    for k in raw:
+        if k not in fields:
+            known = ", ".join(fields)
+            raise _Invalid(f"{prefix}.{k}" if prefix else str(k),
+                           f"unknown key; known keys here: {known}")
+    kwargs = {}
+    for name, f in fields.items():
+        if name not in raw:
+            continue
+        key = f"{prefix}.{name}" if prefix else name
+        tp = hints[name]
+        if dataclasses.is_dataclass(tp):
+            kwargs[name] = _build(tp, raw[name], key)
+        else:
+            kwargs[name] = _convert(key, raw[name], tp, f.metadata)
+    return cls(**kwargs)
+
+
+def _check_methods(scenario: Scenario, registries: Mapping[str, Registry | Collection[str]]) -> None:
+    for key, registry in registries.items():
+        section, name = key.split(".")
+        value = getattr(getattr(scenario, section), name)
+        if value not in registry:
+            known = registry.names() if isinstance(registry, Registry) else sorted(registry)
+            what = registry.name if isinstance(registry, Registry) else "name"
+            raise _Invalid(key, f"unknown {what} {value!r}; known: {', '.join(known)}")
+
+
+def _check_cross(sc: Scenario) -> None:
+    sim = sc.simulation
+    ratio = sim.frame_interval_s / sim.step_length_s
+    if ratio < 1 - 1e-9 or abs(ratio - round(ratio)) > 1e-6:
+        raise _Invalid("simulation.frame_interval_s",
+                       f"must be a whole multiple of step_length_s = {sim.step_length_s:g}, "
+                       f"got {sim.frame_interval_s:g}")
+    if sim.warmup_s >= sim.duration_s:
+        raise _Invalid("simulation.warmup_s",
+                       f"must be < duration_s = {sim.duration_s:g}, got {sim.warmup_s:g}")
+    if sc.radar.min_range_m >= sc.radar.max_range_m:
+        raise _Invalid("radar.min_range_m", f"must be < max_range_m = {sc.radar.max_range_m:g}, "
+                                            f"got {sc.radar.min_range_m:g}")
+    d = sc.demand
+    end = sim.duration_s if d.end_s is None else d.end_s
+    if d.kind == "random_trips" and d.begin_s >= end:
+        raise _Invalid("demand.begin_s", f"must be < end_s = {end:g}, got {d.begin_s:g}")
+    if d.kind == "routes" and not d.route_files:
+        raise _Invalid("demand.route_files", "kind 'routes' needs at least one route file")
+    if not sc.network.file:
+        raise _Invalid("network.file", "required: name the SUMO network")
+
+
+def _resolve_files(sc: Scenario, base_dir: Path | None) -> Scenario:
+    from harness.sim.nets import normalize_reference
+
+    try:
+        net = normalize_reference(sc.network.file, base_dir=base_dir)
+    except FileNotFoundError as e:
+        raise _Invalid("network.file", str(e)) from None
+    routes = []
+    for i, ref in enumerate(sc.demand.route_files):
+        try:
+            routes.append(normalize_reference(ref, base_dir=base_dir))
+        except FileNotFoundError as e:
+            raise _Invalid(f"demand.route_files[{i}]", str(e)) from None
+    return dataclasses.replace(
+        sc,
+        network=dataclasses.replace(sc.network, file=net),
+        demand=dataclasses.replace(sc.demand, route_files=tuple(routes)),
+    )
+
+
+def _schema_keys(cls: type = Scenario, prefix: str = "") -> dict[str, Any]:
+    """Dotted key -> annotation for every leaf field of the schema."""
+    out: dict[str, Any] = {}
+    hints = typing.get_type_hints(cls)
+    for f in dataclasses.fields(cls):
+        key = f"{prefix}{f.name}"
+        if dataclasses.is_dataclass(hints[f.name]):
+            out.update(_schema_keys(hints[f.name], key + "."))
+        else:
+            out[key] = hints[f.name]
+    return out
+
+
+def _apply_overrides(raw: dict[str, Any], overrides: Sequence[str]) -> dict[str, str]:
+    """Set ``key.path=value`` overrides into `raw` (in place); returns key -> override text."""
+    leaves = _schema_keys()
+    applied: dict[str, str] = {}
+    for text in overrides:
+        if not isinstance(text, str) or "=" not in text:
+            raise _Invalid(str(text), "override must look like key.path=value")
+        key, _, value_text = text.partition("=")
+        key = key.strip()
+        if key not in leaves and key != "network":
+            raise _Invalid(key, f"override {text!r} names no field; fields: {', '.join(leaves)}")
+        try:
+            value = yaml.safe_load(value_text) if value_text.strip() else None
+        except yaml.YAMLError as e:
+            raise _Invalid(key, f"override {text!r}: value is not YAML ({_one_line(e)})") from None
+        if key == "network":
+            key = "network.file"
+        section, _, name = key.rpartition(".")
+        target = raw
+        if section:
+            sub = raw.get(section)
+            if isinstance(sub, str) and section == "network":
+                sub = {"file": sub}
+            if sub is None:
+                sub = {}
+            if not isinstance(sub, dict):
+                raise _Invalid(section, f"expected a mapping, got {_type_name(sub)} {sub!r}")
+            raw[section] = sub
+            target = sub
+        target[name] = value
+        applied[key] = text
+    return applied
+
+
+def _one_line(err: BaseException) -> str:
+    return " ".join(str(err).split())
+
+
+def parse_scenario(raw: Any, *, source: str = "<scenario>", base_dir: str | os.PathLike[str] | None = None,
+                   name: str = "", overrides: Sequence[str] | None = None,
+                   registries: Mapping[str, Registry | Collection[str]] | None = None) -> Scenario:
+    """Build and check a :class:`Scenario` from an already parsed YAML document.
+
+    Parameters
+    ----------
+    raw : mapping
+        The YAML document.
+    source : str
+        File name used in error messages.
+    base_dir : path-like, optional
+        Directory relative file references are resolved against first.
+    name : str
+        Default scenario name when `raw` has none.
+    overrides : sequence of str, optional
+        ``key.path=value`` strings; the value is parsed as YAML.
+    registries : mapping, optional
+        Dotted key -> :class:`~harness.registry.Registry` (or collection of names) that
+        checks method names; default :func:`default_registries`.
+
+    Raises
+    ------
+    ConfigError
+        One line: ``<source>: <dotted.key>: <problem>``.
+    """
+    applied: dict[str, str] = {}
+    try:
+        if raw is None:
+            raw = {}
+        if not isinstance(raw, Mapping):
+            raise _Invalid("(top level)", f"expected a mapping of sections, got {_type_name(raw)}")
+        raw = {k: (dict(v) if isinstance(v, Mapping) else v) for k, v in raw.items()}
+        if isinstance(raw.get("network"), str):
+            raw["network"] = {"file": raw["network"]}
+        applied = _apply_overrides(raw, overrides or ())
+        sc = _build(Scenario, raw, "")
+        if not sc.name:
+            sc = dataclasses.replace(sc, name=name)
+        _check_cross(sc)
+        _check_methods(sc, default_registries() if registries is None else registries)
+        sc = _resolve_files(sc, Path(base_dir) if base_dir is not None else None)
+    except _Invalid as e:
+        origin = applied.get(e.key.split("[")[0])
+        suffix = f" (from override {origin!r})" if origin and "override" not in e.problem else ""
+        raise ConfigError(f"{source}: {e.key}: {e.problem}{suffix}") from None
+    return sc
+
+
+def load_scenario(path: str | os.PathLike[str], overrides: Sequence[str] | None = None, *,
+                  registries: Mapping[str, Registry | Collection[str]] | None = None) -> Scenario:
+    """Read, check and resolve a scenario YAML file.
+
+    Parameters
+    ----------
+    path : path-like
+        The YAML file.
+    overrides : sequence of str, optional
+        ``key.path=value`` strings applied before checking (batch sweeps, ``--set``); the
+        value is parsed with ``yaml.safe_load``; an override naming no field is an error.
+    registries : mapping, optional
+        See :func:`parse_scenario`.
+
+    Returns
+    -------
+    Scenario
+
+    Raises
+    ------
+    ConfigError
+        One line naming the file and the dotted key, e.g.
+        ``scenarios/x.yaml: radar.fov_deg: must be in (0, 180], got 200.0``.
+    """
+    source = os.fspath(path)
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except OSError as e:
+        raise ConfigError(f"{source}: cannot read scenario: {e.strerror or e}") from None
+    try:
+        raw = yaml.safe_load(text)
+    except yaml.YAMLError as e:
+        mark = getattr(e, "problem_mark", None)
+        where = f"line {mark.line + 1}, column {mark.column + 1}: " if mark is not None else ""
+        problem = getattr(e, "problem", None) or _one_line(e)
+        raise ConfigError(f"{source}: YAML syntax error: {where}{_one_line(Exception(problem))}") from None
+    return parse_scenario(raw, source=source, base_dir=Path(path).resolve().parent,
+                          name=Path(path).name.removesuffix(".yaml").removesuffix(".yml"),
+                          overrides=overrides, registries=registries)
+
+
+def schema_table() -> str:
+    """All scenario fields as a Markdown table: key, default, unit, meaning."""
+    rows = ["| key | default | unit | meaning |", "|---|---|---|---|"]
+    for section, cls in _SECTIONS.items():
+        for f in dataclasses.fields(cls):
+            default = f.default if f.default is not dataclasses.MISSING else f.default_factory()
+            shown = json.dumps(list(default) if isinstance(default, tuple) else default)
+            rows.append(f"| `{section}.{f.name}` | `{shown}` | {f.metadata.get('unit', '')} "
+                        f"| {f.metadata.get('doc', '')} |")
+    return "\n".join(rows)

@@ -1,0 +1,486 @@
+"""SUMO state -> radar frames: egos, cooperators, targets, link budget.
+
+One *frame* is one ego vehicle at one radar time. For each frame:
+
+- **Radar** (the mono-static system, "Vehicle 1"): the receive array sits at the middle of
+  the ego's front bumper (its SUMO position), broadside along the ego's heading
+  (CONVENTIONS.md radar frame: x ahead, y to the left).
+- **Cooperator** ("Vehicle 2"): chosen among the ego's neighbours by a named pairing policy
+  (:data:`PAIRING_POLICIES`); its transmitter is isotropic, at the middle of its front
+  bumper. No eligible neighbour -> the frame has no cooperator (status ``no_coop``): only
+  the mono-static system sees targets.
+- **Targets**: the other vehicles whose reference point (``radar.target_point``: default the
+  vehicle centre, front bumper minus heading * length / 2) lies within
+  ``[min_range_m, max_range_m]`` of the radar and within ``fov_deg`` centred on the
+  broadside. The ego and the cooperator are never targets.
+- **Cooperator echo and direct path**: the cooperator's position is known to the ego (it is
+  communicated over V2V), so its echo in the mono-static system is assumed cancelled and is
+  not simulated. The direct path cooperator -> ego is the bi-static delay reference (paper
+  eq. 10: ``tau_c`` is measured relative to it) and is removed before estimation, so it is
+  not simulated either.
+- **Visibility**: a target is in a system's view only if its delay is below that system's
+  unambiguous delay ``code_length / bandwidth_hz`` (CONVENTIONS.md; 333 ns, i.e. 50 m
+  mono-static range, at the paper's values) -- and, for the bi-static system, only if there
+  is a cooperator. Targets outside a system's view get amplitude 0 there.
+- **Amplitudes** (radar equation, amplitude = sqrt(power)): mono-static
+  ``|a| ~ sqrt(RCS) / R1^2``, bi-static ``|a| ~ sqrt(RCS) / (R1 R2)`` (R1 radar-target,
+  R2 target-cooperator), scaled so that the reference target (``reference_rcs_m2`` at
+  ``reference_range_m``, both legs for bi-static) has per-sample SNR ``snr_mono_db`` /
+  ``snr_bi_db`` over ``noise_var`` (CONVENTIONS.md eq. 30). Ranges below ``min_range_m``
+  are clipped to it in the amplitude. Phases are uniform, independent per frame, target and
+  system, drawn from the generator passed in.
+
+Frames with no target or no cooperator are kept and flagged in ``status``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, fields
+from typing import Literal
+
+import numpy as np
+
+from harness.config import LinkBudgetConfig, PairingConfig, RadarConfig
+from harness.registry import Registry
+from harness.sim.sumo import Snapshot
+
+__all__ = [
+    "SPEED_OF_LIGHT_M_S",
+    "PAIRING_POLICIES",
+    "PairCandidates",
+    "FrameBatch",
+    "STATUS_VALUES",
+    "world_to_radar",
+    "target_reference_xy",
+    "make_frames",
+    "concatenate_frames",
+    "required_context_range_m",
+    "choose_egos",
+]
+
+#: Longest vehicle a target's reference point may lie behind its front bumper (a
+#: truck/trailer is 16.25 m in SUMO's demos): neighbour lists are by front bumper.
+_MAX_VEHICLE_LENGTH_M = 25.0
+
+# Same constant as harness.radar.waveform (not imported to keep this branch independent of
+# the radar core until it is merged).
+SPEED_OF_LIGHT_M_S = 299_792_458.0
+
+STATUS_VALUES = ("ok", "no_coop", "no_targets", "no_coop_no_targets")
+
+PAIRING_POLICIES = Registry("pairing policy")
+
+
+@dataclass(frozen=True)
+class PairCandidates:
+    """Ego-neighbour pairs offered to a pairing policy (P pairs).
+
+    Attributes
+    ----------
+    rel_xy_m : (P, 2) ndarray
+        Neighbour's front bumper in the ego's radar frame (x ahead, y left), metres.
+    distance_m : (P,) ndarray
+        Distance radar - neighbour front bumper, metres.
+    rel_heading_rad : (P,) ndarray
+        Neighbour heading minus ego heading, wrapped to (-pi, pi].
+    """
+
+    rel_xy_m: np.ndarray
+    distance_m: np.ndarray
+    rel_heading_rad: np.ndarray
+
+
+@PAIRING_POLICIES.register("nearest")
+def pair_nearest(c: PairCandidates, *, comm_range_m: float) -> np.ndarray:
+    """Score = distance; the nearest neighbour within `comm_range_m` cooperates."""
+    return np.where(c.distance_m <= comm_range_m, c.distance_m, np.inf)
+
+
+@PAIRING_POLICIES.register("ahead")
+def pair_ahead(c: PairCandidates, *, comm_range_m: float) -> np.ndarray:
+    """The nearest neighbour in front of the ego's radar (x > 0) within `comm_range_m`."""
+    ok = (c.distance_m <= comm_range_m) & (c.rel_xy_m[:, 0] > 0)
+    return np.where(ok, c.distance_m, np.inf)
+
+
+def world_to_radar(points_xy: np.ndarray, radar_xy: np.ndarray, broadside_rad: np.ndarray) -> np.ndarray:
+    """World points -> radar frame (origin at the array, x along broadside, y to the left).
+
+    Parameters
+    ----------
+    points_xy : (..., 2) ndarray
+        World positions, metres.
+    radar_xy : (..., 2) ndarray
+        Array positions, broadcast against `points_xy`, metres.
+    broadside_rad : (...) ndarray
+        Broadside direction (math convention), broadcast against ``points_xy[..., 0]``.
+
+    Returns
+    -------
+    (..., 2) ndarray
+        Positions in the radar frame, metres.
+    """
+    d = np.asarray(points_xy, dtype=float) - np.asarray(radar_xy, dtype=float)
+    c, s = np.cos(broadside_rad), np.sin(broadside_rad)
+    return np.stack([c * d[..., 0] + s * d[..., 1], -s * d[..., 0] + c * d[..., 1]], axis=-1)
+
+
+def target_reference_xy(front_xy_m: np.ndarray, heading_rad: np.ndarray, length_m: np.ndarray,
+                        *, point: Literal["center", "rear", "front"] = "center") -> np.ndarray:
+    """A vehicle's reference point from its front bumper (SUMO position).
+
+    Parameters
+    ----------
+    front_xy_m : (V, 2) ndarray
+    heading_rad, length_m : (V,) ndarray
+    point : {'center', 'rear', 'front'}
+        Centre = front - heading * length / 2; rear bumper = front - heading * length.
+
+    Returns
+    -------
+    (V, 2) ndarray
+    """
+    back = {"front": 0.0, "center": 0.5, "rear": 1.0}
+    if point not in back:
+        raise ValueError(f"point must be one of {sorted(back)}, got {point!r}")
+    u = np.stack([np.cos(heading_rad), np.sin(heading_rad)], axis=-1)
+    return np.asarray(front_xy_m, dtype=float) - back[point] * np.asarray(length_m)[..., None] * u
+
+
+@dataclass(frozen=True)
+class FrameBatch:
+    """F frames (one per ego and radar time), targets padded to K = max per frame.
+
+    Padded target slots have ``target_mask`` False, id ``''``, NaN positions/ranges/delays,
+    amplitude 0 and both visibility flags False.
+
+    Attributes
+    ----------
+    time_s : (F,) float
+        Simulation time, seconds.
+    ego_id, coop_id : (F,) str
+        Ego and cooperator ids; ``coop_id`` is ``''`` without a cooperator.
+    ego_xy_m : (F, 2) float
+        Radar position = ego's front bumper (SUMO position), world frame, metres.
+    ego_heading_rad : (F,) float
+        Broadside = ego heading, math convention.
+    coop_xy_m : (F, 2) float
+        Cooperator's transmitter = its front bumper; NaN without a cooperator.
+    baseline_m : (F,) float
+        ``|coop - radar|``; NaN without a cooperator.
+    status : (F,) str
+        One of :data:`STATUS_VALUES`.
+    num_targets : (F,) int
+        Targets per frame (K_f <= K).
+    target_mask : (F, K) bool
+        Valid target slot. Slots are ordered by increasing mono-static range.
+    target_id : (F, K) str
+    target_xy_m : (F, K, 2) float
+        Target reference point, world frame, metres (the truth for localization).
+    target_radar_xy_m : (F, K, 2) float
+        Same in the ego's radar frame.
+    range_mono_m : (F, K) float
+        R1 = radar-target distance.
+    range_bi_m : (F, K) float
+        R2 = target-cooperator distance; NaN without a cooperator.
+    doa_rad : (F, K) float
+        ``atan2(y, x)`` in the radar frame, within the field of view.
+    delay_mono_s, delay_bi_s : (F, K) float
+        ``2 R1 / c`` and ``(R1 + R2 - baseline) / c``; NaN where undefined.
+    visible_mono, visible_bi : (F, K) bool
+        Target inside the system's unambiguous delay (and, bi-static, a cooperator exists).
+    amp_mono, amp_bi : (F, K) complex
+        Complex amplitudes; 0 where not visible.
+    snr_mono_db, snr_bi_db : (F, K) float
+        ``|a|^2 / noise_var`` in dB; NaN where not visible.
+    noise_var : float
+        Noise variance per sample the amplitudes are scaled to.
+    max_delay_s : float
+        Unambiguous delay ``code_length / bandwidth_hz`` of both systems.
+    """
+
+    time_s: np.ndarray
+    ego_id: np.ndarray
+    coop_id: np.ndarray
+    ego_xy_m: np.ndarray
+    ego_heading_rad: np.ndarray
+    coop_xy_m: np.ndarray
+    baseline_m: np.ndarray
+    status: np.ndarray
+    num_targets: np.ndarray
+    target_mask: np.ndarray
+    target_id: np.ndarray
+    target_xy_m: np.ndarray
+    target_radar_xy_m: np.ndarray
+    range_mono_m: np.ndarray
+    range_bi_m: np.ndarray
+    doa_rad: np.ndarray
+    delay_mono_s: np.ndarray
+    delay_bi_s: np.ndarray
+    visible_mono: np.ndarray
+    visible_bi: np.ndarray
+    amp_mono: np.ndarray
+    amp_bi: np.ndarray
+    snr_mono_db: np.ndarray
+    snr_bi_db: np.ndarray
+    noise_var: float
+    max_delay_s: float
+
+    @property
+    def num_frames(self) -> int:
+        return int(self.time_s.shape[0])
+
+    @property
+    def max_targets(self) -> int:
+        return int(self.target_mask.shape[1])
+
+    def groups_by_k(self) -> dict[int, np.ndarray]:
+        """Frame indices grouped by target count: ``{K_f: (n,) int array}``, ascending K_f."""
+        ks = np.unique(self.num_targets)
+        return {int(k): np.flatnonzero(self.num_targets == k) for k in ks}
+
+    def select(self, index: np.ndarray) -> FrameBatch:
+        """Frames `index` (int or bool array along F), K trimmed to their maximum."""
+        idx = np.arange(self.num_frames)[index]
+        k = int(self.num_targets[idx].max()) if idx.size else 0
+        out = {}
+        for f in fields(self):
+            v = getattr(self, f.name)
+            if isinstance(v, np.ndarray):
+                v = v[idx]
+                if v.ndim >= 2 and f.name.startswith(_PER_TARGET):
+                    v = v[:, :k]
+            out[f.name] = v
+        return FrameBatch(**out)
+
+
+_PER_TARGET = ("target_", "range_", "doa_", "delay_", "visible_", "amp_", "snr_")
+
+
+def choose_egos(vehicle_ids: np.ndarray, *, max_egos: int | None,
+                rng: np.random.Generator) -> np.ndarray:
+    """The egos of one frame time: every vehicle, or a uniform sample of `max_egos`.
+
+    Parameters
+    ----------
+    vehicle_ids : (V,) str ndarray
+        Vehicles in the network, sorted (:meth:`SumoSession.vehicle_ids`).
+    max_egos : int or None
+        ``pairing.max_egos``; None keeps every vehicle.
+    rng : numpy.random.Generator
+        Draws the sample (only when V > max_egos).
+
+    Returns
+    -------
+    (E,) str ndarray
+        Sorted ego ids, E = min(V, max_egos).
+    """
+    ids = np.asarray(vehicle_ids, dtype=str)
+    if max_egos is None or ids.size <= max_egos:
+        return ids
+    if max_egos < 1:
+        raise ValueError(f"max_egos must be >= 1 or None, got {max_egos!r}")
+    return ids[np.sort(rng.choice(ids.size, size=max_egos, replace=False))]
+
+
+def required_context_range_m(radar: RadarConfig, pairing: PairingConfig) -> float:
+    """Context subscription radius covering every target and cooperator, metres.
+
+    Targets are gated on their reference point, up to a vehicle length behind the front
+    bumper SUMO measures neighbours by; cooperators on their front bumper.
+    """
+    return float(max(pairing.comm_range_m, radar.max_range_m + _MAX_VEHICLE_LENGTH_M))
+
+
+def _segment_argmin(score: np.ndarray, group: np.ndarray, n_groups: int) -> np.ndarray:
+    """Per group, the index of the smallest finite score (first on ties), else -1."""
+    best = np.full(n_groups, -1, dtype=np.intp)
+    ok = np.flatnonzero(np.isfinite(score))
+    if ok.size:
+        order = ok[np.lexsort((ok, score[ok], group[ok]))]
+        g = group[order]
+        first = np.ones(order.size, dtype=bool)
+        first[1:] = g[1:] != g[:-1]
+        best[g[first]] = order[first]
+    return best
+
+
+def make_frames(snapshot: Snapshot, *, radar: RadarConfig, link: LinkBudgetConfig,
+                pairing: PairingConfig, rng: np.random.Generator,
+                policies: Registry = PAIRING_POLICIES) -> FrameBatch:
+    """Frames of one snapshot: egos, cooperators, targets, amplitudes.
+
+    Parameters
+    ----------
+    snapshot : Snapshot
+        Vehicle state and neighbour lists (from :class:`harness.sim.sumo.SumoSession` or
+        :meth:`Snapshot.all_pairs`). Neighbour lists must cover ``max_range_m`` (plus a
+        vehicle length) and ``comm_range_m``.
+    radar, link, pairing : config sections
+        See :mod:`harness.config`.
+    rng : numpy.random.Generator
+        Draws the phases.
+    policies : Registry
+        Where ``pairing.policy`` is looked up.
+
+    Returns
+    -------
+    FrameBatch
+        One frame per ego of the snapshot (its ``ego_index``; choose them with
+        :func:`choose_egos`), in ascending id order (see the module docstring for the
+        semantics).
+    """
+    if not isinstance(rng, np.random.Generator):
+        raise TypeError(f"rng must be a numpy.random.Generator, got {type(rng).__name__}")
+    policy = policies.get(pairing.policy)
+    snap = snapshot
+
+    ego = np.asarray(snap.ego_index, dtype=np.intp)
+    sel = np.arange(ego.size)
+    n_f = ego.size
+
+    # Flatten the selected egos' neighbour lists into P pairs (frame index, vehicle index).
+    starts, stops = snap.nbr_ptr[sel], snap.nbr_ptr[sel + 1]
+    counts = stops - starts
+    pair_f = np.repeat(np.arange(n_f), counts)
+    offs = np.arange(pair_f.size) - np.repeat(np.cumsum(counts) - counts, counts)
+    pair_v = snap.nbr_index[np.repeat(starts, counts) + offs].astype(np.intp)
+
+    radar_xy = snap.xy_m[ego]                     # (F, 2)
+    broadside = snap.heading_rad[ego]             # (F,)
+
+    # Pairing on the neighbours' transmitter positions (front bumpers).
+    tx_rel = world_to_radar(snap.xy_m[pair_v], radar_xy[pair_f], broadside[pair_f])
+    cand = PairCandidates(
+        rel_xy_m=tx_rel,
+        distance_m=np.hypot(tx_rel[:, 0], tx_rel[:, 1]),
+        rel_heading_rad=np.angle(np.exp(1j * (snap.heading_rad[pair_v] - broadside[pair_f]))),
+    )
+    score = np.asarray(policy(cand, comm_range_m=pairing.comm_range_m), dtype=float)
+    if score.shape != pair_f.shape:
+        raise ValueError(f"pairing policy {pairing.policy!r} returned shape {score.shape}, "
+                         f"expected {pair_f.shape}")
+    coop_pair = _segment_argmin(score, pair_f, n_f)
+    has_coop = coop_pair >= 0
+    coop_v = np.where(has_coop, pair_v[np.maximum(coop_pair, 0)] if pair_v.size else -1, -1)
+    coop_xy = np.full((n_f, 2), np.nan)
+    coop_xy[has_coop] = snap.xy_m[coop_v[has_coop]]
+
+    # Targets: reference points inside range and field of view, not the cooperator.
+    ref_xy = target_reference_xy(snap.xy_m, snap.heading_rad, snap.length_m,
+                                 point=radar.target_point)
+    t_rel = world_to_radar(ref_xy[pair_v], radar_xy[pair_f], broadside[pair_f])
+    r1 = np.hypot(t_rel[:, 0], t_rel[:, 1])
+    theta = np.arctan2(t_rel[:, 1], t_rel[:, 0])
+    half_fov = np.radians(radar.fov_deg) / 2
+    is_target = ((r1 >= radar.min_range_m) & (r1 <= radar.max_range_m)
+                 & (np.abs(theta) <= half_fov + 1e-12) & (pair_v != coop_v[pair_f]))
+    tp = np.flatnonzero(is_target)
+    tp = tp[np.lexsort((r1[tp], pair_f[tp]))]     # per frame, by increasing range
+    tf = pair_f[tp]
+    k_f = np.bincount(tf, minlength=n_f).astype(np.intp)
+    k_max = int(k_f.max()) if n_f else 0
+    slot = np.arange(tp.size) - np.repeat(np.cumsum(k_f) - k_f, k_f)
+
+    def padded(values: np.ndarray, fill, dtype=None) -> np.ndarray:
+        out = np.full((n_f, k_max) + values.shape[1:], fill, dtype=dtype or values.dtype)
+        out[tf, slot] = values
+        return out
+
+    mask = padded(np.ones(tp.size, bool), False)
+    tv = pair_v[tp]
+    t_id = padded(snap.ids[tv].astype(str), "", dtype=snap.ids.dtype if snap.ids.size else "<U1")
+    t_xy = padded(ref_xy[tv], np.nan, float)
+    t_rxy = padded(t_rel[tp], np.nan, float)
+    rng1 = padded(r1[tp], np.nan, float)
+    doa = padded(theta[tp], np.nan, float)
+
+    baseline = np.hypot(*(coop_xy - radar_xy).T) if n_f else np.zeros(0)
+    rng2 = np.hypot(t_xy[..., 0] - coop_xy[:, None, 0], t_xy[..., 1] - coop_xy[:, None, 1])
+    c = SPEED_OF_LIGHT_M_S
+    delay_mono = 2 * rng1 / c
+    delay_bi = (rng1 + rng2 - baseline[:, None]) / c
+    max_delay = radar.code_length / radar.bandwidth_hz
+    with np.errstate(invalid="ignore"):
+        vis_mono = mask & (delay_mono < max_delay)
+        vis_bi = mask & has_coop[:, None] & (delay_bi < max_delay)
+
+    # Radar equation, referenced to the stated target/range/SNR.
+    lb = link
+    rcs_gain = np.sqrt(lb.target_rcs_m2 / lb.reference_rcs_m2)
+    a_ref_mono = np.sqrt(lb.noise_var * 10 ** (lb.snr_mono_db / 10))
+    a_ref_bi = np.sqrt(lb.noise_var * 10 ** (lb.snr_bi_db / 10))
+    r_min = max(radar.min_range_m, 1e-3)
+    r1c = np.maximum(np.nan_to_num(rng1, nan=1.0), r_min)
+    r2c = np.maximum(np.nan_to_num(rng2, nan=1.0), r_min)
+    phase = rng.uniform(0.0, 2 * np.pi, size=(2, n_f, k_max))
+    amp_mono = np.where(vis_mono, a_ref_mono * rcs_gain * (lb.reference_range_m / r1c) ** 2
+                        * np.exp(1j * phase[0]), 0)
+    amp_bi = np.where(vis_bi, a_ref_bi * rcs_gain * lb.reference_range_m ** 2 / (r1c * r2c)
+                      * np.exp(1j * phase[1]), 0)
+
+    def snr_db(a: np.ndarray, vis: np.ndarray) -> np.ndarray:
+        out = np.full(a.shape, np.nan)
+        out[vis] = 10 * np.log10(np.abs(a[vis]) ** 2 / lb.noise_var)
+        return out
+
+    status = np.array(STATUS_VALUES, dtype=str)[(~has_coop).astype(int) + 2 * (k_f == 0)]
+    ids = snap.ids
+    return FrameBatch(
+        time_s=np.full(n_f, snap.time_s),
+        ego_id=ids[ego].astype(str),
+        coop_id=np.where(has_coop, ids[np.maximum(coop_v, 0)] if ids.size else "", "").astype(str),
+        ego_xy_m=radar_xy.astype(float),
+        ego_heading_rad=broadside.astype(float),
+        coop_xy_m=coop_xy,
+        baseline_m=baseline,
+        status=status,
+        num_targets=k_f,
+        target_mask=mask,
+        target_id=t_id,
+        target_xy_m=t_xy,
+        target_radar_xy_m=t_rxy,
+        range_mono_m=rng1,
+        range_bi_m=np.where(mask, rng2, np.nan),
+        doa_rad=doa,
+        delay_mono_s=delay_mono,
+        delay_bi_s=np.where(mask, delay_bi, np.nan),
+        visible_mono=vis_mono,
+        visible_bi=vis_bi,
+        amp_mono=amp_mono.astype(complex),
+        amp_bi=amp_bi.astype(complex),
+        snr_mono_db=snr_db(amp_mono, vis_mono),
+        snr_bi_db=snr_db(amp_bi, vis_bi),
+        noise_var=float(lb.noise_var),
+        max_delay_s=float(max_delay),
+    )
+
+
+def concatenate_frames(batches: Sequence[FrameBatch]) -> FrameBatch:
+    """Join batches along F, padding targets to the largest K. All must share noise_var
+    and max_delay_s."""
+    if not batches:
+        raise ValueError("need at least one FrameBatch, got 0")
+    k = max(b.max_targets for b in batches)
+    scal = {(b.noise_var, b.max_delay_s) for b in batches}
+    if len(scal) != 1:
+        raise ValueError(f"batches differ in (noise_var, max_delay_s): {sorted(scal)}")
+    pad_fill = {"target_mask": False, "visible_mono": False, "visible_bi": False,
+                "target_id": "", "amp_mono": 0, "amp_bi": 0}
+    out = {}
+    for f in fields(FrameBatch):
+        first = getattr(batches[0], f.name)
+        if not isinstance(first, np.ndarray):
+            out[f.name] = first
+            continue
+        parts = []
+        for b in batches:
+            v = getattr(b, f.name)
+            if f.name.startswith(_PER_TARGET) and v.shape[1] < k:
+                width = [(0, 0), (0, k - v.shape[1])] + [(0, 0)] * (v.ndim - 2)
+                fill = pad_fill.get(f.name, np.nan)
+                v = np.pad(v, width, constant_values=fill)
+            parts.append(v)
+        out[f.name] = np.concatenate(parts, axis=0)
+    return FrameBatch(**out)
