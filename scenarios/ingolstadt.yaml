@@ -1,0 +1,18 @@
+# A real city: Ingolstadt's centre, shipped with eclipse-sumo (tools/game/fkk_in), with
+# seeded random trips.
+network: sumo:game/fkk_in/ingolstadt.net.xml.gz
+demand:
+  kind: random_trips
+  period_s: 0.5
+  fringe_factor: 5.0
+  min_distance_m: 200.0
+simulation:
+  duration_s: 300.0
+  step_length_s: 0.1
+  frame_interval_s: 0.5
+  warmup_s: 60.0
+  seed: 1
+pairing:
+  policy: nearest
+  comm_range_m: 100.0
+  max_egos: 30
