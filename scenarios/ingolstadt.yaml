@@ -3,7 +3,7 @@
 network: sumo:game/fkk_in/ingolstadt.net.xml.gz
 demand:
   kind: random_trips
-  period_s: 0.5
+  period_s: 1.0
   fringe_factor: 5.0
   min_distance_m: 200.0
 simulation:
