@@ -1,0 +1,86 @@
+"""Command line: ``harness paper | localize`` (``main(argv=None)``, registered as ``harness``)."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from harness.errors import UserError
+
+__all__ = ["main"]
+
+
+def _grid(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument(
+        "--grid", nargs=2, type=int, metavar=("M_TAU", "M_THETA"), default=None,
+        help="FFT grid sizes over delay and angle (default: the estimator's own)",
+    )
+
+
+def _cmd_paper(args: argparse.Namespace) -> int:
+    from harness.paper import run_paper
+
+    run_paper(out=Path(args.out), trials=args.trials, snr_r_db=args.snr_r, grid=tuple(args.grid), seed=args.seed)
+    return 0
+
+
+def _cmd_localize(args: argparse.Namespace) -> int:
+    from harness.offline import localize_files
+    from harness.localize.pipeline import LocalizerOptions
+
+    try:
+        options = LocalizerOptions(
+            estimator=args.estimator, grid=None if args.grid is None else tuple(args.grid),
+            association=args.association, fusion=args.fusion,
+        )
+    except ValueError as exc:
+        raise UserError(str(exc)) from None
+    localize_files(args.files, options=options, out=None if args.out is None else Path(args.out))
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    from harness.localize.associate import ASSOCIATIONS
+    from harness.localize.estimate import ESTIMATORS
+    from harness.localize.fuse import FUSIONS
+
+    parser = argparse.ArgumentParser(prog="harness", description=__doc__)
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    p = sub.add_parser("paper", help="reproduce the paper's Section IV (Fig. 2 and Fig. 3)")
+    p.add_argument("--trials", type=int, default=200, help="independent trials per SNR point (default 200)")
+    p.add_argument(
+        "--snr-r", type=float, nargs="+", metavar="DB", default=[float(s) for s in range(-10, 31, 5)],
+        help="mono-static SNRs in dB (default -10 -5 ... 30)",
+    )
+    p.add_argument("--grid", nargs=2, type=int, metavar=("M_TAU", "M_THETA"), default=[256, 256],
+                   help="FFT grid of the paper's estimator (default 256 256)")
+    p.add_argument("--seed", type=int, default=0, help="root random seed (default 0)")
+    p.add_argument("--out", default="results/paper", help="output folder (default results/paper)")
+    p.set_defaults(func=_cmd_paper)
+
+    p = sub.add_parser("localize", help="localize targets in observation files (.npz, see CONVENTIONS.md)")
+    p.add_argument("files", nargs="+", metavar="OBS.npz")
+    p.add_argument("--out", default=None, help="CSV file (default: standard output)")
+    p.add_argument("--estimator", choices=ESTIMATORS, default="nomp", help="delay/DOA estimator (default nomp)")
+    _grid(p)
+    p.add_argument("--association", choices=tuple(ASSOCIATIONS), default="hungarian", help="default hungarian")
+    p.add_argument("--fusion", choices=tuple(FUSIONS), default="amplitude", help="default amplitude")
+    p.set_defaults(func=_cmd_localize)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Entry point; returns the exit status (2 for bad input, with a one-line message)."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return args.func(args)
+    except UserError as exc:
+        print(f"harness: error: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

@@ -1,0 +1,105 @@
+"""Association of mono-static to bi-static location estimates (paper Section III-C).
+
+Every method takes the two estimate sets of F frames, mono ``(F, Kr, 2)`` sorted strongest
+first and bi ``(F, Kc, 2)``, and returns ``match`` of shape ``(F, Kr)``: the bi-static index
+paired with each mono-static estimate, or -1 where none is left (``Kr > Kc``). The cost is
+the total squared distance between paired estimates (eq. 28 squared, same minimiser).
+
+- ``exhaustive``: all ``Kc! / (Kc - Kr)!`` assignments (eq. 28), vectorized over frames.
+- ``greedy``: mono estimates strongest first, each takes its nearest unused bi estimate.
+- ``hungarian``: the optimal assignment by :func:`scipy.optimize.linear_sum_assignment`,
+  equal to ``exhaustive`` in cost, polynomial in K.
+"""
+
+from __future__ import annotations
+
+import itertools
+from typing import Callable
+
+import numpy as np
+from scipy.optimize import linear_sum_assignment
+
+__all__ = ["ASSOCIATIONS", "associate", "pair_cost"]
+
+#: Largest number of assignments ``exhaustive`` enumerates before refusing.
+MAX_EXHAUSTIVE_ASSIGNMENTS = 1_000_000
+
+
+def pair_cost(loc_mono, loc_bi) -> np.ndarray:
+    """Squared distances between every mono and bi estimate, shape (F, Kr, Kc), m^2."""
+    return np.sum((loc_mono[:, :, None, :] - loc_bi[:, None, :, :]) ** 2, axis=-1)
+
+
+def _exhaustive(cost: np.ndarray) -> np.ndarray:
+    F, kr, kc = cost.shape
+    if kr > kc:
+        # Assign each bi estimate a mono one, then invert.
+        inv = _exhaustive(np.swapaxes(cost, 1, 2))
+        match = np.full((F, kr), -1)
+        rows = np.repeat(np.arange(F), kc)
+        match[rows, inv.reshape(-1)] = np.tile(np.arange(kc), F)
+        return match
+    n = np.prod(np.arange(kc - kr + 1, kc + 1), dtype=float)
+    if n > MAX_EXHAUSTIVE_ASSIGNMENTS:
+        raise ValueError(f"exhaustive association of {kr} x {kc} estimates needs {n:.3g} assignments; use 'hungarian'")
+    perms = np.array(list(itertools.permutations(range(kc), kr)), dtype=int).reshape(-1, kr)
+    total = cost[:, np.arange(kr)[None, :], perms].sum(-1)  # (F, M)
+    return perms[np.argmin(total, axis=1)]
+
+
+def _greedy(cost: np.ndarray) -> np.ndarray:
+    F, kr, kc = cost.shape
+    cost = cost.astype(float, copy=True)
+    match = np.full((F, kr), -1)
+    frames = np.arange(F)
+    for k in range(min(kr, kc)):  # mono estimates are sorted strongest first
+        j = np.argmin(cost[:, k, :], axis=1)
+        match[:, k] = j
+        cost[frames, :, j] = np.inf
+    return match
+
+
+def _hungarian(cost: np.ndarray) -> np.ndarray:
+    F, kr, kc = cost.shape
+    match = np.full((F, kr), -1)
+    for f in range(F):  # scipy solves one matrix per call; each is O(K^3) in C
+        rows, cols = linear_sum_assignment(cost[f])
+        match[f, rows] = cols
+    return match
+
+
+ASSOCIATIONS: dict[str, Callable[[np.ndarray], np.ndarray]] = {
+    "exhaustive": _exhaustive,
+    "greedy": _greedy,
+    "hungarian": _hungarian,
+}
+
+
+def associate(loc_mono, loc_bi, *, method: str = "hungarian") -> np.ndarray:
+    """Pair mono-static with bi-static location estimates.
+
+    Parameters
+    ----------
+    loc_mono : array_like, shape (F, Kr, 2)
+        Mono-static estimates, strongest first (the order ``greedy`` uses), metres.
+    loc_bi : array_like, shape (F, Kc, 2)
+        Bi-static estimates, metres.
+    method : {"exhaustive", "greedy", "hungarian"}
+
+    Returns
+    -------
+    match : ndarray of int, shape (F, Kr)
+        Bi-static index for each mono-static estimate, -1 if unpaired.
+    """
+    loc_mono = np.asarray(loc_mono, dtype=float)
+    loc_bi = np.asarray(loc_bi, dtype=float)
+    if loc_mono.ndim != 3 or loc_mono.shape[-1] != 2:
+        raise ValueError(f"loc_mono must have shape (F, Kr, 2), got {loc_mono.shape}")
+    if loc_bi.ndim != 3 or loc_bi.shape[-1] != 2 or loc_bi.shape[0] != loc_mono.shape[0]:
+        raise ValueError(f"loc_bi must have shape ({loc_mono.shape[0]}, Kc, 2), got {loc_bi.shape}")
+    if method not in ASSOCIATIONS:
+        raise ValueError(f"unknown association {method!r}; known: {', '.join(ASSOCIATIONS)}")
+    F, kr, kc = loc_mono.shape[0], loc_mono.shape[1], loc_bi.shape[1]
+    if kr == 0 or kc == 0:
+        return np.full((F, kr), -1)
+    return ASSOCIATIONS[method](pair_cost(loc_mono, loc_bi))

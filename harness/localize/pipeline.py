@@ -1,0 +1,197 @@
+"""The two-step cooperative localizer: estimate per system -> locate -> associate -> fuse.
+
+:func:`localize` runs on a batch of F frames that share the target counts (Kr mono-static,
+Kc bi-static); :func:`combine` is its second step, for callers that reuse one set of
+per-system estimates with several association or fusion rules.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from harness.localize.associate import ASSOCIATIONS, associate
+from harness.localize.estimate import DEFAULT_GRID, ESTIMATORS, Estimates, estimate
+from harness.localize.fuse import FUSIONS, FusionInputs, fuse
+from harness.localize.geometry import bistatic_location, mono_location
+from harness.radar.waveform import code_spectrum
+
+__all__ = ["LocalizerOptions", "Localization", "localize", "combine", "PAPER_OPTIONS"]
+
+
+@dataclass(frozen=True)
+class LocalizerOptions:
+    """Choices of the localizer, each selectable by name.
+
+    Attributes
+    ----------
+    estimator : {"fft", "nomp"}
+        Delay/DOA estimator (see :mod:`harness.localize.estimate`).
+    grid : (int, int) or None
+        FFT grid (M_tau, M_theta); None takes the estimator's default.
+    association : {"exhaustive", "greedy", "hungarian"}
+    fusion : str
+        A name in :data:`harness.localize.fuse.FUSIONS`.
+    """
+
+    estimator: str = "nomp"
+    grid: tuple[int, int] | None = None
+    association: str = "hungarian"
+    fusion: str = "amplitude"
+    workers: int | None = field(default=None, compare=False)
+
+    def __post_init__(self) -> None:
+        for name, value, known in (
+            ("estimator", self.estimator, ESTIMATORS),
+            ("association", self.association, tuple(ASSOCIATIONS)),
+            ("fusion", self.fusion, tuple(FUSIONS)),
+        ):
+            if value not in known:
+                raise ValueError(f"unknown {name} {value!r}; known: {', '.join(known)}")
+
+    @property
+    def resolved_grid(self) -> tuple[int, int]:
+        return DEFAULT_GRID[self.estimator] if self.grid is None else tuple(self.grid)
+
+
+#: The paper's method: on-grid FFT at 256 x 256, exhaustive association, eq. (29) fusion.
+PAPER_OPTIONS = LocalizerOptions(estimator="fft", grid=(256, 256), association="exhaustive", fusion="amplitude")
+
+
+@dataclass(frozen=True)
+class Localization:
+    """Result of :func:`localize` for F frames.
+
+    Attributes
+    ----------
+    mono, bi : Estimates
+        Per-system estimates, shapes (F, Kr) and (F, Kc), strongest first.
+    mono_xy : ndarray, shape (F, Kr, 2)
+    bi_xy : ndarray, shape (F, Kc, 2)
+    match : ndarray of int, shape (F, Kr)
+        Bi-static index paired with each mono-static estimate, -1 if none.
+    coop_xy : ndarray, shape (F, max(Kr, Kc), 2)
+        Cooperative estimates: the fused pairs in mono order, then mono estimates left
+        unpaired (Kr > Kc) or bi estimates left unpaired (Kc > Kr), which keep their
+        single-system location.
+    """
+
+    mono: Estimates
+    bi: Estimates
+    mono_xy: np.ndarray
+    bi_xy: np.ndarray
+    match: np.ndarray
+    coop_xy: np.ndarray
+
+
+def _take(est: Estimates, idx: np.ndarray) -> Estimates:
+    t = lambda x: np.take_along_axis(x, idx, axis=1)  # noqa: E731
+    return Estimates(t(est.delay_s), t(est.doa_rad), t(est.amplitude), est.noise_var)
+
+
+def localize(
+    y_mono,
+    y_bi,
+    *,
+    code_mono,
+    code_bi,
+    bandwidth_hz: float,
+    radar_xy,
+    coop_xy,
+    broadside_rad=0.0,
+    num_mono: int,
+    num_bi: int,
+    options: LocalizerOptions = LocalizerOptions(),
+) -> Localization:
+    """Cooperative localization of F frames with Kr mono- and Kc bi-static targets each.
+
+    Parameters
+    ----------
+    y_mono : array_like, complex, shape (F, N, L)
+        Mono-static frequency-domain observations.
+    y_bi : array_like, complex, shape (F, N, L_c)
+        Bi-static frequency-domain observations.
+    code_mono, code_bi : array_like, shape (L,) / (L_c,) or (F, L) / (F, L_c)
+        Time-domain spreading codes.
+    bandwidth_hz : float
+        Chip rate of both systems.
+    radar_xy, coop_xy : array_like, shape (F, 2) or (2,)
+        Receive array and cooperating transmitter positions, metres.
+    broadside_rad : array_like, shape (F,) or scalar
+        Array broadside direction, radians counter-clockwise from +x.
+    num_mono, num_bi : int
+        Kr and Kc.
+    options : LocalizerOptions
+
+    Returns
+    -------
+    Localization
+    """
+    y_mono = np.asarray(y_mono)
+    y_bi = np.asarray(y_bi)
+    if y_mono.ndim != 3 or y_bi.ndim != 3 or y_mono.shape[:2] != y_bi.shape[:2]:
+        raise ValueError(f"y_mono and y_bi must be (F, N, L) with equal F and N, got {y_mono.shape}, {y_bi.shape}")
+    N = y_mono.shape[1]
+    common = dict(bandwidth_hz=bandwidth_hz, method=options.estimator, grid=options.grid, workers=options.workers)
+    est_r = estimate(y_mono, code_mono, num_targets=num_mono, **common)
+    est_c = estimate(y_bi, code_bi, num_targets=num_bi, **common)
+    return combine(
+        est_r, est_c, radar_xy=radar_xy, coop_xy=coop_xy, broadside_rad=broadside_rad, code_mono=code_mono,
+        code_bi=code_bi, bandwidth_hz=bandwidth_hz, num_antennas=N, association=options.association,
+        fusion=options.fusion,
+    )
+
+
+def combine(
+    est_r: Estimates,
+    est_c: Estimates,
+    *,
+    radar_xy,
+    coop_xy,
+    broadside_rad,
+    code_mono,
+    code_bi,
+    bandwidth_hz: float,
+    num_antennas: int,
+    association: str = "hungarian",
+    fusion: str = "amplitude",
+) -> Localization:
+    """Second step of the localizer: locate each system's estimates, associate and fuse them.
+
+    Parameters are those of :func:`localize`, with the per-system estimates in place of the
+    observations; ``radar_xy``, ``coop_xy`` (F, 2) and ``broadside_rad`` (F,) broadcast.
+    """
+    F, kr = est_r.delay_s.shape
+    kc = est_c.delay_s.shape[1]
+    radar_xy = np.broadcast_to(np.asarray(radar_xy, dtype=float), (F, 2))
+    coop_xy = np.broadcast_to(np.asarray(coop_xy, dtype=float), (F, 2))
+    broadside = np.broadcast_to(np.asarray(broadside_rad, dtype=float), (F,))
+    xy_r = mono_location(est_r.delay_s, est_r.doa_rad, radar_xy, broadside)
+    xy_c = bistatic_location(est_c.delay_s, est_c.doa_rad, radar_xy, coop_xy, broadside)
+    match = associate(xy_r, xy_c, method=association)
+    paired = match >= 0
+    if kr and kc:
+        idx = np.where(paired, match, 0)
+        spec = lambda c: np.atleast_2d(code_spectrum(c))  # noqa: E731
+        fused = fuse(
+            FusionInputs(
+                xy_mono=xy_r, xy_bi=np.take_along_axis(xy_c, idx[..., None], axis=1), mono=est_r,
+                bi=_take(est_c, idx), radar_xy=radar_xy, coop_xy=coop_xy, broadside_rad=broadside,
+                spectrum_mono=spec(code_mono), spectrum_bi=spec(code_bi), bandwidth_hz=bandwidth_hz,
+                num_antennas=num_antennas,
+            ),
+            method=fusion,
+        )
+        coop = np.where(paired[..., None], fused, xy_r)
+    else:
+        coop = xy_r
+    if kc > kr:
+        # Bi-static estimates nobody paired with keep their own location; with Kc > Kr the
+        # assignment is complete, so exactly Kc - Kr are left in every frame.
+        used = np.zeros((F, kc), dtype=bool)
+        if kr:
+            np.put_along_axis(used, np.where(paired, match, 0), paired, axis=1)
+        rest = np.argsort(used, axis=1, kind="stable")[:, : kc - kr]
+        coop = np.concatenate([coop, np.take_along_axis(xy_c, rest[..., None], axis=1)], axis=1)
+    return Localization(mono=est_r, bi=est_c, mono_xy=xy_r, bi_xy=xy_c, match=match, coop_xy=coop)

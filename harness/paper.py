@@ -1,0 +1,283 @@
+"""The paper's Section IV experiment: Fig. 2 (location images) and Fig. 3 (MSE versus SNR_r).
+
+Setup: Vehicle 1 (radar) at (0, 0) with broadside +x, Vehicle 2 (cooperating transmitter)
+at (30, 0), 150 MHz, L = 50, N = 10, four targets with amplitude ratios 1 : 0.8 : 0.6 : 0.4
+in both systems, SNR_c = 30 dB. Each system's spreading code is drawn once per experiment
+from the seed; target phases and noise are drawn per trial. Estimates are matched to the
+true targets by minimum total squared error before the MSE is taken.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+import pandas as pd
+
+from harness.localize.estimate import Estimates, estimate
+from harness.localize.geometry import delay_bi_s, delay_mono_s, doa_rad
+from harness.localize.pipeline import combine
+from harness.metrics import match_to_truth
+from harness.radar.signal import observe
+from harness.radar.waveform import Waveform, code_spectrum, random_code
+
+__all__ = ["PaperSetup", "MethodSpec", "PAPER_METHODS", "Trials", "simulate_trials", "mse_table", "location_image"]
+
+
+@dataclass(frozen=True)
+class PaperSetup:
+    """Geometry and radar of the paper's Section IV (metres, Hz, dB)."""
+
+    waveform: Waveform = Waveform(bandwidth_hz=150e6, code_length=50, num_antennas=10)
+    radar_xy: tuple[float, float] = (0.0, 0.0)
+    coop_xy: tuple[float, float] = (30.0, 0.0)
+    broadside_rad: float = 0.0
+    targets_xy: tuple[tuple[float, float], ...] = ((15.81, 11.87), (35.92, 5.86), (21.7, -18.48), (33.8, -25.3))
+    amplitude_ratios: tuple[float, ...] = (1.0, 0.8, 0.6, 0.4)
+    snr_c_db: float = 30.0
+
+    @property
+    def targets(self) -> np.ndarray:
+        return np.asarray(self.targets_xy, dtype=float)
+
+
+@dataclass(frozen=True)
+class MethodSpec:
+    """One curve of Fig. 3: an estimator, and for ``coop`` the association and fusion."""
+
+    name: str
+    output: str  # "mono", "bi" or "coop"
+    estimator: str = "fft"
+    association: str = "exhaustive"
+    fusion: str = "amplitude"
+    grid: tuple[int, int] | None = None  # None: the experiment's --grid for fft, its default otherwise
+
+
+PAPER_METHODS: tuple[MethodSpec, ...] = (
+    MethodSpec("mono", "mono"),
+    MethodSpec("bi", "bi"),
+    MethodSpec("coop-exhaustive", "coop", association="exhaustive"),
+    MethodSpec("coop-greedy", "coop", association="greedy"),
+)
+
+
+@dataclass(frozen=True)
+class Trials:
+    """Simulated observations of T trials at one SNR_r."""
+
+    y_mono: np.ndarray  # (T, N, L)
+    y_bi: np.ndarray  # (T, N, L)
+    amp_mono: np.ndarray  # (T, K) complex
+    amp_bi: np.ndarray  # (T, K) complex
+    noise_var_mono: float
+    noise_var_bi: float
+    code_mono: np.ndarray  # (L,)
+    code_bi: np.ndarray  # (L,)
+
+
+def paper_codes(seed: int, setup: PaperSetup = PaperSetup()) -> tuple[np.ndarray, np.ndarray]:
+    """The experiment's two spreading codes (mono, bi), drawn from the seed's first child stream."""
+    rng = np.random.default_rng(np.random.SeedSequence(seed).spawn(2)[0])
+    L = setup.waveform.code_length
+    return random_code(rng, L), random_code(rng, L)
+
+
+def simulate_trials(
+    setup: PaperSetup, snr_r_db: float, trials: int, rng: np.random.Generator, codes: tuple[np.ndarray, np.ndarray]
+) -> Trials:
+    """Observations of ``trials`` independent trials: |a_1| = |b_1| = 1, random phases, SNR by noise."""
+    wf = setup.waveform
+    K = len(setup.targets_xy)
+    tx = np.broadcast_to(setup.targets, (trials, K, 2))
+    radar = np.broadcast_to(np.asarray(setup.radar_xy, float), (trials, 2))
+    coop = np.broadcast_to(np.asarray(setup.coop_xy, float), (trials, 2))
+    broad = np.full(trials, setup.broadside_rad)
+    theta = doa_rad(tx, radar, broad)
+    ratios = np.asarray(setup.amplitude_ratios, float)
+    amp_r = ratios * np.exp(2j * np.pi * rng.random((trials, K)))
+    amp_c = ratios * np.exp(2j * np.pi * rng.random((trials, K)))
+    nv_r = 10.0 ** (-snr_r_db / 10.0)
+    nv_c = 10.0 ** (-setup.snr_c_db / 10.0)
+    common = dict(bandwidth_hz=wf.bandwidth_hz, num_antennas=wf.num_antennas, rng=rng)
+    y_r = observe(delay_mono_s(tx, radar), theta, amp_r, codes[0], noise_var=nv_r, **common)
+    y_c = observe(delay_bi_s(tx, radar, coop), theta, amp_c, codes[1], noise_var=nv_c, **common)
+    return Trials(y_r, y_c, amp_r, amp_c, nv_r, nv_c, codes[0], codes[1])
+
+
+def _run_methods(setup: PaperSetup, tr: Trials, methods, grid) -> dict[str, np.ndarray]:
+    """Squared errors (T, K) of each method, matched to truth by minimum total squared error."""
+    wf = setup.waveform
+    K = len(setup.targets_xy)
+    T = tr.y_mono.shape[0]
+    cache: dict[tuple, tuple[Estimates, Estimates]] = {}
+    out = {}
+    truth = np.broadcast_to(setup.targets, (T, K, 2))
+    for m in methods:
+        g = m.grid if m.grid is not None else (grid if m.estimator == "fft" else None)
+        key = (m.estimator, g)
+        if key not in cache:
+            kw = dict(bandwidth_hz=wf.bandwidth_hz, num_targets=K, method=m.estimator, grid=g)
+            cache[key] = (estimate(tr.y_mono, tr.code_mono, **kw), estimate(tr.y_bi, tr.code_bi, **kw))
+        loc = combine(
+            *cache[key], radar_xy=setup.radar_xy, coop_xy=setup.coop_xy, broadside_rad=setup.broadside_rad,
+            code_mono=tr.code_mono, code_bi=tr.code_bi, bandwidth_hz=wf.bandwidth_hz,
+            num_antennas=wf.num_antennas, association=m.association, fusion=m.fusion,
+        )
+        xy = {"mono": loc.mono_xy, "bi": loc.bi_xy, "coop": loc.coop_xy}[m.output]
+        out[m.name] = match_to_truth(xy, truth)[1]
+    return out
+
+
+def mse_table(
+    setup: PaperSetup = PaperSetup(),
+    *,
+    snr_r_db=tuple(range(-10, 31, 5)),
+    trials: int = 200,
+    seed: int = 0,
+    grid: tuple[int, int] = (256, 256),
+    methods=PAPER_METHODS,
+    progress=None,
+) -> pd.DataFrame:
+    """Fig. 3 data: location MSE per target, SNR_r and method.
+
+    Parameters
+    ----------
+    setup : PaperSetup
+    snr_r_db : sequence of float
+        Mono-static SNRs (eq. 30) in dB; SNR_c is ``setup.snr_c_db``.
+    trials : int
+        Independent trials per SNR point.
+    seed : int
+        Root of every random stream (codes, phases, noise).
+    grid : (M_tau, M_theta)
+        FFT grid of the paper's estimator.
+    methods : sequence of MethodSpec
+    progress : callable, optional
+        Called with no argument after each SNR point.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Tidy columns ``snr_r_db, target, method, mse_m2`` (target numbered from 1).
+    """
+    if int(trials) != trials or trials < 1:
+        raise ValueError(f"trials must be a positive integer, got {trials}")
+    codes = paper_codes(seed, setup)
+    streams = np.random.SeedSequence(seed).spawn(2)[1].spawn(len(snr_r_db))
+    rows = []
+    for snr, ss in zip(snr_r_db, streams):
+        tr = simulate_trials(setup, float(snr), int(trials), np.random.default_rng(ss), codes)
+        for name, sq in _run_methods(setup, tr, methods, grid).items():
+            for k, mse in enumerate(np.nanmean(sq, axis=0)):
+                rows.append({"snr_r_db": float(snr), "target": k + 1, "method": name, "mse_m2": float(mse)})
+        if progress is not None:
+            progress()
+    return pd.DataFrame(rows)
+
+
+def location_image(y, code, *, system: str, setup: PaperSetup, xs, ys) -> np.ndarray:
+    """Normalised matched-filter image ``|h(u)^H y| / (||h|| ||y||)`` over world pixels u.
+
+    Parameters
+    ----------
+    y : array_like, complex, shape (N, L)
+        One frame of observations of ``system``.
+    code : array_like, shape (L,)
+    system : {"mono", "bi"}
+        Which delay (eq. 1 or 2) each pixel implies.
+    setup : PaperSetup
+    xs, ys : array_like, shapes (W,), (H,)
+        Pixel centres, metres.
+
+    Returns
+    -------
+    ndarray, shape (H, W)
+        Values in [0, 1]; peaks at the targets' locations.
+    """
+    y = np.asarray(y)
+    N, L = y.shape
+    gx, gy = np.meshgrid(np.asarray(xs, float), np.asarray(ys, float))
+    pix = np.stack([gx.ravel(), gy.ravel()], -1)[None]
+    radar = np.asarray(setup.radar_xy, float)[None]
+    if system == "mono":
+        tau = delay_mono_s(pix, radar)[0]
+    elif system == "bi":
+        tau = delay_bi_s(pix, radar, np.asarray(setup.coop_xy, float)[None])[0]
+    else:
+        raise ValueError(f"system must be 'mono' or 'bi', got {system!r}")
+    u = np.sin(doa_rad(pix, radar, np.array([setup.broadside_rad]))[0])
+    nu = tau * setup.waveform.bandwidth_hz / L
+    s = code_spectrum(code)
+    z = s.conj() * y
+    a = np.exp(1j * np.pi * np.arange(N) * u[:, None])
+    b = np.exp(2j * np.pi * np.arange(L) * nu[:, None])
+    g = np.abs(np.einsum("pn,nl,pl->p", a, z, b))
+    g /= np.sqrt(N * np.sum(np.abs(s) ** 2)) * np.linalg.norm(y)
+    return g.reshape(gx.shape)
+
+
+CAPTION = (
+    "Estimates are matched to the true targets by minimum total squared error before the MSE is taken. "
+    "{trials} trials per point, SNR_c = {snr_c:g} dB, fft grid {grid[0]} x {grid[1]}, seed {seed}."
+)
+
+
+def fig2_data(setup: PaperSetup, seed: int, grid, *, snr_r_db: float = 25.0, pixels: int = 241):
+    """One trial at SNR_r = 25 dB: images (mono, bi, cooperative = their product) and estimates."""
+    codes = paper_codes(seed, setup)
+    rng = np.random.default_rng(np.random.SeedSequence(seed).spawn(3)[2])
+    tr = simulate_trials(setup, snr_r_db, 1, rng, codes)
+    xs = np.linspace(-5.0, 50.0, pixels)
+    ys = np.linspace(-35.0, 25.0, pixels)
+    img_r = location_image(tr.y_mono[0], codes[0], system="mono", setup=setup, xs=xs, ys=ys)
+    img_c = location_image(tr.y_bi[0], codes[1], system="bi", setup=setup, xs=xs, ys=ys)
+    wf = setup.waveform
+    K = len(setup.targets_xy)
+    kw = dict(bandwidth_hz=wf.bandwidth_hz, num_targets=K, method="fft", grid=grid)
+    loc = combine(
+        estimate(tr.y_mono, codes[0], **kw), estimate(tr.y_bi, codes[1], **kw), radar_xy=setup.radar_xy,
+        coop_xy=setup.coop_xy, broadside_rad=setup.broadside_rad, code_mono=codes[0], code_bi=codes[1],
+        bandwidth_hz=wf.bandwidth_hz, num_antennas=wf.num_antennas, association="exhaustive", fusion="amplitude",
+    )
+    peak = lambda img: img / img.max()  # noqa: E731  (each panel on its own scale, peak = 1)
+    images = {"(a) mono-static": peak(img_r), "(b) bi-static": peak(img_c), "(c) cooperative": peak(img_r * img_c)}
+    est = {"(a) mono-static": loc.mono_xy[0], "(b) bi-static": loc.bi_xy[0], "(c) cooperative": loc.coop_xy[0]}
+    return images, (xs[0], xs[-1], ys[0], ys[-1]), est
+
+
+def run_paper(*, out, trials: int = 200, snr_r_db=tuple(range(-10, 31, 5)), grid=(256, 256), seed: int = 0,
+              methods=PAPER_METHODS, setup: PaperSetup = PaperSetup(), progress: bool = True) -> pd.DataFrame:
+    """Write ``fig2.png``, ``fig3.png`` and ``fig3_mse.csv`` into ``out``; print the table."""
+    from pathlib import Path
+
+    from harness.errors import UserError
+    from harness.io.atomic import atomic_path
+    from harness.plots import paper_fig2, paper_fig3
+
+    if trials < 1:
+        raise UserError(f"--trials must be a positive integer, got {trials}")
+    if grid[0] < setup.waveform.code_length or grid[1] < setup.waveform.num_antennas:
+        raise UserError(
+            f"--grid must be at least L x N = {setup.waveform.code_length} x {setup.waveform.num_antennas}, got {grid}"
+        )
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    images, extent, est = fig2_data(setup, seed, grid)
+    with atomic_path(out / "fig2.png") as tmp:
+        paper_fig2(tmp, images, extent, setup.targets, est,
+                   f"One trial, SNR_r = 25 dB, SNR_c = 30 dB (x: estimates, fft {grid[0]}x{grid[1]})")
+
+    from tqdm import tqdm
+
+    with tqdm(total=len(snr_r_db), desc="paper: SNR points", unit="pt", disable=not progress) as bar:
+        table = mse_table(setup, snr_r_db=snr_r_db, trials=trials, seed=seed, grid=grid, methods=methods,
+                          progress=bar.update)
+    with atomic_path(out / "fig3_mse.csv") as tmp:
+        table.to_csv(tmp, index=False, float_format="%.6g")
+    caption = CAPTION.format(trials=trials, snr_c=setup.snr_c_db, grid=grid, seed=seed)
+    with atomic_path(out / "fig3.png") as tmp:
+        paper_fig3(tmp, table, "Location MSE versus SNR_r (SNR_c = 30 dB)", caption)
+    wide = table.pivot_table(index=["target", "snr_r_db"], columns="method", values="mse_m2", sort=False)
+    print(wide.to_string(float_format=lambda v: f"{v:.3g}"))
+    print(f"wrote {out / 'fig2.png'}, {out / 'fig3.png'}, {out / 'fig3_mse.csv'}")
+    return table
