@@ -154,7 +154,7 @@ def estimate(
     grid: tuple[int, int] | None = None,
     newton_steps: int = 3,
     cyclic_rounds: int = 1,
-    final_rounds: int = 2,
+    final_rounds: int = 4,
     workers: int | None = None,
 ) -> Estimates:
     """Estimate K delays, DOAs and amplitudes per frame by successive cancellation.

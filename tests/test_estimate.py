@@ -1,0 +1,91 @@
+"""Estimators recover synthetic ground truth: exact on grid, within half a cell off grid."""
+
+import numpy as np
+import pytest
+
+from harness.localize.estimate import estimate
+from harness.radar.signal import observe
+from harness.radar.waveform import random_code
+
+B = 150e6
+L, N = 50, 10
+DF = B / L
+
+
+def _obs(nu, u, amp, code, rng, noise_var=0.0):
+    nu, u, amp = (np.atleast_2d(np.asarray(x)) for x in (nu, u, amp))
+    return observe(nu / DF, np.arcsin(u), amp, code, bandwidth_hz=B, num_antennas=N, noise_var=noise_var, rng=rng)
+
+
+@pytest.mark.parametrize("method", ["fft", "nomp"])
+def test_on_grid_exact(method, rng):
+    grid = (200, 40)
+    code = random_code(rng, L)
+    # well separated on-grid targets: nu = i / M_tau, u = -2 f with f = j / M_theta
+    nu = np.array([[12, 90, 150]]) / grid[0]
+    u = np.array([[-10, 2, 14]]) * (-2.0 / grid[1])
+    amp = np.array([[1.0, 0.7j, -0.5]])
+    y = _obs(nu, u, amp, code, rng)
+    e = estimate(y, code, bandwidth_hz=B, num_targets=3, method=method, grid=grid)
+    order = np.argsort(-np.abs(amp[0]))
+    np.testing.assert_allclose(e.delay_s[0], nu[0, order] / DF, rtol=0, atol=1e-9 / DF)
+    np.testing.assert_allclose(np.sin(e.doa_rad[0]), u[0, order], atol=1e-9)
+    if method == "nomp":  # joint LS amplitudes are exact on noise-free data
+        np.testing.assert_allclose(e.amplitude[0], amp[0, order], atol=1e-9)
+
+
+def test_off_grid_within_half_cell(rng):
+    grid = (128, 32)
+    F = 200
+    code = random_code(rng, L)
+    nu = rng.uniform(0, 1, (F, 1))
+    u = rng.uniform(-0.95, 0.95, (F, 1))
+    y = _obs(nu, u, np.ones((F, 1)), code, rng)
+    e = estimate(y, code, bandwidth_hz=B, num_targets=1, method="fft", grid=grid)
+    dnu = np.abs((e.delay_s * DF - nu + 0.5) % 1 - 0.5)
+    du = np.abs(np.sin(e.doa_rad) - u)
+    assert np.all(dnu <= 0.5 / grid[0] + 1e-12)
+    assert np.all(du <= 0.5 * (2.0 / grid[1]) + 1e-12)  # a u-cell is 2 / M_theta wide
+
+
+def test_nomp_off_grid_noise_free(rng):
+    F = 100
+    code = random_code(rng, L)
+    nu = np.stack([rng.uniform(0.05, 0.45, F), rng.uniform(0.55, 0.95, F)], -1)
+    u = rng.uniform(-0.9, 0.9, (F, 2))
+    amp = np.array([1.0, 0.6]) * np.exp(2j * np.pi * rng.random((F, 2)))
+    y = _obs(nu, u, amp, code, rng)
+    e = estimate(y, code, bandwidth_hz=B, num_targets=2, method="nomp", grid=(128, 32))
+    # strongest first: target 0 then 1 (amplitudes 1 and 0.6). 1e-6 cycles is 50 um of range,
+    # far below the CRB at any SNR studied here: the cyclic refinement has converged.
+    np.testing.assert_allclose(e.delay_s * DF, nu, atol=1e-6)
+    np.testing.assert_allclose(np.sin(e.doa_rad), u, atol=1e-6)
+
+
+def test_noise_variance_estimate(rng):
+    code = random_code(rng, L)
+    F = 400
+    y = _obs(np.full((F, 1), 0.3), np.full((F, 1), 0.2), np.ones((F, 1)), code, rng, noise_var=0.1)
+    e = estimate(y, code, bandwidth_hz=B, num_targets=1, method="nomp")
+    # mean of F chi-square estimates over N L - 2 dof: relative std ~ 1 / sqrt(F (N L - 2)) < 0.3 %
+    assert abs(e.noise_var.mean() / 0.1 - 1) < 0.02
+
+
+@pytest.mark.parametrize(
+    "kwargs, match",
+    [
+        (dict(num_targets=-1), "num_targets"),
+        (dict(num_targets=1, grid=(20, 40)), "grid"),
+        (dict(num_targets=1, method="music"), "method"),
+    ],
+)
+def test_bad_arguments(kwargs, match, rng):
+    code = random_code(rng, L)
+    y = np.zeros((1, N, L), complex)
+    with pytest.raises(ValueError, match=match):
+        estimate(y, code, bandwidth_hz=B, **kwargs)
+
+
+def test_code_shape_checked(rng):
+    with pytest.raises(ValueError, match=r"code must have shape"):
+        estimate(np.zeros((2, N, L), complex), np.ones(L + 1), bandwidth_hz=B, num_targets=1)
