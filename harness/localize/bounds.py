@@ -1,0 +1,592 @@
+r"""Cramér-Rao bounds on (delay, DOA) and on target location.
+
+Signal model (CONVENTIONS.md, paper eqs. 7-14), one system, one frame::
+
+    y[p, l] = sum_k a_k exp(-j pi p u_k) exp(-j 2 pi l nu_k) s[l] + n[p, l]
+
+with ``p = 0..N-1`` (antenna), ``l = 0..L-1`` (frequency bin), ``u_k = sin(theta_k)``,
+``nu_k = tau_k df`` (``df = bandwidth / L``), ``s = fft(code) / sqrt(L)`` and ``n``
+circular complex Gaussian of variance ``sigma^2`` per sample. Stacked over (p, l),
+``y = H a + n`` with columns ``h_k = a_R(u_k) kron (w(nu_k) * s)``.
+
+Unknowns per target: ``(tau_k, theta_k, Re a_k, Im a_k)``, all deterministic.
+
+Parameter FIM (amplitudes as nuisance)
+--------------------------------------
+Let ``D = [a_1 dh_1/dtau_1, a_1 dh_1/dtheta_1, ..., a_K dh_K/dtheta_K]`` (NL x 2K) and
+``P = I - H (H^H H)^{-1} H^H``. The FIM of the real vector (tau, theta, Re a, Im a) for
+the Gaussian mean ``H a`` is ``(2 / sigma^2) Re(M^H M)`` with ``M = [D, H, jH]``; its Schur
+complement over the amplitudes (the information about (tau, theta) left after the
+amplitudes are estimated) is the Slepian-Bangs / Stoica-Nehorai form
+
+    J = (2 / sigma^2) Re(D^H P D)                                     (2K x 2K)
+
+ordered target-major: ``[tau_1, theta_1, tau_2, theta_2, ...]``. With
+``dh/dtau = a_R kron (-j 2 pi df l * w * s)`` and
+``dh/dtheta = (-j pi cos(theta) p * a_R) kron (w * s)`` every inner product factors
+into an antenna sum times a frequency sum, so the Gram matrices are built from
+
+    A_m[k, k'] = sum_p p^m exp(-j pi p (u_k' - u_k)),
+    B_m[k, k'] = sum_l l^m |s_l|^2 exp(-j 2 pi l (nu_k' - nu_k)),     m = 0, 1, 2,
+
+at cost O(F K^2 (N + L)); no NL-long vectors are formed. The CRB covariance of
+(tau, theta) is the inverse of the full J (inter-target interference included);
+``param_crb`` returns its K diagonal 2x2 blocks.
+
+Single target, closed form
+--------------------------
+For K = 1 write ``h = a kron v``, ``t = dh/dnu = a kron (c_nu l v)``,
+``q = dh/dtheta = (c_th p a) kron v`` (``c_nu = -j 2 pi``, ``c_th = -j pi cos theta``).
+The projection removes the mean of ``l`` (weighted by the code's power spectrum) and of
+``p`` (uniform over the array), and the cross term vanishes exactly:
+``t^H P q = t^H q - (t^H h)(h^H q) / h^H h
+= conj(c_nu) c_th A_1 B_1 - conj(c_nu) A_0 B_1 c_th A_1 B_0 / (A_0 B_0) = 0``. With ``snr = |a|^2 / sigma^2``,
+``E_s = sum_l |s_l|^2`` (= L for a +-1 code), the code's spectral spread
+``sigma_l^2 = sum_l l^2 w_l - (sum_l l w_l)^2`` with ``w_l = |s_l|^2 / E_s`` and the
+array's ``sigma_p^2 = (N^2 - 1) / 12``:
+
+    var(tau)   >= 1 / (2 snr N E_s (2 pi df)^2 sigma_l^2)                    [s^2]
+    var(u)     >= 1 / (2 snr N E_s pi^2 sigma_p^2) = 6 / (snr pi^2 E_s N (N^2-1))
+    var(theta) >= var(u) / cos(theta)^2                                    [rad^2]
+
+and the two are uncorrelated. (For a flat spectrum sigma_l^2 = (L^2 - 1) / 12.)
+
+Location
+--------
+Target location ``x = (x, y)`` (world frame), radar ``r``, cooperator ``c``, unit vectors
+``e_r = (x - r) / |x - r|``, ``e_c = (x - c) / |x - c|``, ``rho = |x - r|``:
+
+    d tau_mono / dx = 2 e_r / c0,
+    d tau_bi   / dx = (e_r + e_c) / c0,
+    d theta    / dx = (-(y - r_y), x - r_x) / rho^2     (broadside only shifts theta).
+
+Each system's (tau_k, theta_k) depends on target k's location only, so the Jacobian is
+block diagonal with 2x2 blocks ``G_k`` (rows tau, theta; columns x, y) and the location
+FIM is ``J_loc[k, k'] = G_k^T J[k, k'] G_k'`` -- the full 2K x 2K matrix, off-diagonal
+blocks included. The two systems have independent noise and separate amplitudes, so
+``J_joint = J_loc,mono + J_loc,bi``. The location CRB is the diagonal 2x2 block of the
+inverse; the bound on ``E|x_hat - x|^2`` is its trace (``crb_trace``).
+
+Scaling: all inverses equilibrate by the diagonal first (tau is in seconds, 1e-18
+magnitudes next to O(1) angles), which makes them exact to rounding for these sizes.
+"""
+
+from __future__ import annotations
+
+from typing import Literal
+
+import numpy as np
+
+SPEED_OF_LIGHT_M_S = 299_792_458.0
+
+__all__ = [
+    "SPEED_OF_LIGHT_M_S",
+    "param_fim",
+    "param_crb",
+    "single_target_param_crb",
+    "location_jacobians",
+    "location_fim",
+    "location_crb",
+    "crb_trace",
+    "paper_setup_crb",
+]
+
+
+# --------------------------------------------------------------------------- checks
+def _as_fk(x, name: str, *, complex_ok: bool = False) -> np.ndarray:
+    arr = np.asarray(x)
+    if arr.ndim == 1:
+        arr = arr[None, :]
+    if arr.ndim != 2 or arr.shape[1] < 1:
+        raise ValueError(f"{name} must have shape (F, K) or (K,) with K >= 1, got {arr.shape}")
+    if not complex_ok and np.iscomplexobj(arr):
+        raise ValueError(f"{name} must be real, got dtype {arr.dtype}")
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name} must be finite, got {arr}")
+    return arr.astype(complex if complex_ok else float)
+
+
+def _code_power(code) -> np.ndarray:
+    """|s_l|^2 of the unitary DFT of the code, shape (F or 1, L)."""
+    code = np.asarray(code)
+    if code.ndim == 1:
+        code = code[None, :]
+    if code.ndim != 2 or code.shape[1] < 2:
+        raise ValueError(f"code must have shape (L,) or (F, L) with L >= 2, got {code.shape}")
+    if not np.all(np.isfinite(code)):
+        raise ValueError(f"code must be finite, got {code}")
+    s = np.fft.fft(code, axis=-1) / np.sqrt(code.shape[-1])
+    pw = np.abs(s) ** 2
+    if np.any(pw.sum(axis=-1) == 0):
+        raise ValueError("code must not be all zeros")
+    return pw
+
+
+def _positive(x, name: str) -> np.ndarray:
+    arr = np.asarray(x, dtype=float)
+    if not np.all(np.isfinite(arr)) or np.any(arr <= 0):
+        raise ValueError(f"{name} must be finite and > 0, got {x}")
+    return arr
+
+
+def _num_antennas(n) -> int:
+    if int(n) != n or n < 2:
+        raise ValueError(f"num_antennas must be an integer >= 2, got {n}")
+    return int(n)
+
+
+def _per_frame(x, name: str, f: int) -> np.ndarray:
+    """Scalar or (F,) -> (F,)."""
+    arr = np.asarray(x, dtype=float)
+    if arr.ndim == 0:
+        return np.broadcast_to(arr, (f,))
+    if arr.shape != (f,):
+        raise ValueError(f"{name} must be a scalar or shape ({f},), got {arr.shape}")
+    return arr
+
+
+# --------------------------------------------------------------------------- linear algebra
+def _inv_sym(m: np.ndarray) -> np.ndarray:
+    """Inverse of a batch of symmetric positive (semi)definite matrices (..., n, n).
+
+    Diagonal equilibration first: the parameters mix seconds and radians. A singular
+    frame (coincident targets, theta = +-pi/2) gets an all-inf inverse instead of
+    failing the whole batch.
+    """
+    d = np.sqrt(np.abs(np.diagonal(m, axis1=-2, axis2=-1)))
+    d = np.where(d > 0, d, 1.0)
+    scaled = m / (d[..., :, None] * d[..., None, :])
+    try:
+        inv = np.linalg.inv(scaled)
+    except np.linalg.LinAlgError:
+        flat = scaled.reshape((-1,) + scaled.shape[-2:])
+        inv = np.empty_like(flat)
+        for i, mat in enumerate(flat):  # rare path: only when some frame is singular
+            try:
+                inv[i] = np.linalg.inv(mat)
+            except np.linalg.LinAlgError:
+                inv[i] = np.inf
+        inv = inv.reshape(scaled.shape)
+    inv = inv / (d[..., :, None] * d[..., None, :])
+    return 0.5 * (inv + np.swapaxes(inv, -1, -2))
+
+
+def _diag_blocks(m: np.ndarray, k: int) -> np.ndarray:
+    """(F, 2K, 2K) -> (F, K, 2, 2) diagonal blocks."""
+    f = m.shape[0]
+    m5 = m.reshape(f, k, 2, k, 2)
+    idx = np.arange(k)
+    return m5[:, idx, :, idx, :].transpose(1, 0, 2, 3)
+
+
+# --------------------------------------------------------------------------- parameter FIM
+def param_fim(
+    delay_s,
+    doa_rad,
+    amplitude,
+    code,
+    *,
+    bandwidth_hz: float,
+    num_antennas: int,
+    noise_var,
+) -> np.ndarray:
+    """Fisher information on (delay, DOA) of K targets, amplitudes as nuisance.
+
+    Parameters
+    ----------
+    delay_s : array_like, shape (F, K) or (K,)
+        Delays tau_k in seconds (any real value; the model is periodic in 1/df).
+    doa_rad : array_like, shape (F, K) or (K,)
+        DOAs theta_k in radians, strictly inside (-pi/2, pi/2).
+    amplitude : array_like, complex, shape (F, K) or (K,)
+        Complex amplitudes a_k. Only |a_k| and the relative phases between targets
+        matter.
+    code : array_like, shape (L,) or (F, L)
+        Time-domain spreading code (+-1 in the paper; any non-zero code works).
+    bandwidth_hz : float
+        Chip rate 1/T_c; ``df = bandwidth_hz / L``.
+    num_antennas : int
+        N, receive ULA with half-wavelength spacing.
+    noise_var : float or array_like (F,)
+        sigma^2 per complex sample.
+
+    Returns
+    -------
+    fim : ndarray, shape (F, 2K, 2K)
+        ``(2/sigma^2) Re(D^H P_perp D)`` in target-major order
+        ``[tau_1, theta_1, ..., tau_K, theta_K]``; units s^-2, s^-1 rad^-1, rad^-2.
+        ``fim.reshape(F, K, 2, K, 2)`` gives the (k, k') blocks.
+    """
+    tau = _as_fk(delay_s, "delay_s")
+    theta = _as_fk(doa_rad, "doa_rad")
+    amp = _as_fk(amplitude, "amplitude", complex_ok=True)
+    tau, theta, amp = np.broadcast_arrays(tau, theta, amp)
+    if np.any(np.abs(theta) >= np.pi / 2):
+        raise ValueError(f"doa_rad must lie strictly inside (-pi/2, pi/2), got {theta}")
+    f, k = tau.shape
+    pw = _code_power(code)
+    if pw.shape[0] not in (1, f):
+        raise ValueError(f"code must have shape (L,) or ({f}, L), got {np.shape(code)}")
+    n_ant = _num_antennas(num_antennas)
+    df = float(_positive(bandwidth_hz, "bandwidth_hz")) / pw.shape[1]
+    sigma2 = _per_frame(_positive(noise_var, "noise_var"), "noise_var", f)
+
+    fim_nu = _fim_nu_theta(tau * df, theta, amp, pw, n_ant)  # (F, 2K, 2K), nu units
+    scale = np.tile(np.array([df, 1.0]), k)  # d nu / d tau = df
+    fim = fim_nu * scale[:, None] * scale[None, :]
+    return (2.0 / sigma2)[:, None, None] * fim
+
+
+def _fim_nu_theta(nu, theta, amp, pw, n_ant) -> np.ndarray:
+    """Re(D^H P D) over (nu, theta), without the 2/sigma^2 factor. Shapes (F, K)."""
+    f, k = nu.shape
+    u = np.sin(theta)
+    p = np.arange(n_ant, dtype=float)
+    l = np.arange(pw.shape[1], dtype=float)
+    du = u[:, None, :] - u[:, :, None]  # [k, k'] = u_k' - u_k
+    dnu = nu[:, None, :] - nu[:, :, None]
+    ea = np.exp(-1j * np.pi * du[..., None] * p)  # (F, K, K, N)
+    eb = np.exp(-2j * np.pi * dnu[..., None] * l) * pw[:, None, None, :]  # (F, K, K, L)
+    a0, a1, a2 = ea.sum(-1), (ea * p).sum(-1), (ea * p * p).sum(-1)
+    b0, b1, b2 = eb.sum(-1), (eb * l).sum(-1), (eb * l * l).sum(-1)
+
+    c_nu = -2j * np.pi  # d/dnu of exp(-j 2 pi l nu) per unit l
+    c_th = -1j * np.pi * np.cos(theta)  # (F, K): d/dtheta of exp(-j pi p sin theta) per p
+    c_th_r = c_th[:, None, :]  # column target k'
+    c_th_l = np.conj(c_th)[:, :, None]  # row target k (conjugated)
+
+    # Gram of derivative directions t_k = dh_k/dnu, q_k = dh_k/dtheta, and with h.
+    g_tt = abs(c_nu) ** 2 * a0 * b2
+    g_tq = np.conj(c_nu) * c_th_r * a1 * b1
+    g_qt = c_th_l * c_nu * a1 * b1
+    g_qq = c_th_l * c_th_r * a2 * b0
+    g_th = np.conj(c_nu) * a0 * b1  # t_k^H h_k'
+    g_qh = c_th_l * a1 * b0  # q_k^H h_k'
+    g_hh = a0 * b0
+
+    dd = np.empty((f, k, 2, k, 2), dtype=complex)
+    dd[:, :, 0, :, 0] = g_tt
+    dd[:, :, 0, :, 1] = g_tq
+    dd[:, :, 1, :, 0] = g_qt
+    dd[:, :, 1, :, 1] = g_qq
+    dh = np.stack([g_th, g_qh], axis=2)  # (F, K, 2, K')
+    # Amplitudes multiply each derivative column: D = [a_k t_k, a_k q_k].
+    ca = np.conj(amp)[:, :, None, None, None]
+    dd = ca * dd * amp[:, None, None, :, None]
+    dh = np.conj(amp)[:, :, None, None] * dh
+    dd = dd.reshape(f, 2 * k, 2 * k)
+    dh = dh.reshape(f, 2 * k, k)
+    proj = dh @ np.linalg.solve(g_hh, np.conj(np.swapaxes(dh, -1, -2)))
+    out = np.real(dd - proj)
+    return 0.5 * (out + np.swapaxes(out, -1, -2))
+
+
+def param_crb(
+    delay_s,
+    doa_rad,
+    amplitude,
+    code,
+    *,
+    bandwidth_hz: float,
+    num_antennas: int,
+    noise_var,
+) -> np.ndarray:
+    """CRB covariance of (delay, DOA) per target, interference between targets included.
+
+    Same parameters as :func:`param_fim`.
+
+    Returns
+    -------
+    crb : ndarray, shape (F, K, 2, 2)
+        Diagonal 2x2 blocks of ``inv(param_fim(...))``, order (tau [s], theta [rad]);
+        ``crb[..., 0, 0]`` in s^2, ``crb[..., 1, 1]`` in rad^2. For K = 1 the
+        off-diagonal vanishes and the diagonal equals :func:`single_target_param_crb`.
+    """
+    fim = param_fim(
+        delay_s, doa_rad, amplitude, code,
+        bandwidth_hz=bandwidth_hz, num_antennas=num_antennas, noise_var=noise_var,
+    )
+    return _diag_blocks(_inv_sym(fim), fim.shape[-1] // 2)
+
+
+def single_target_param_crb(snr, doa_rad, code, *, bandwidth_hz: float, num_antennas: int):
+    """Closed-form CRB of one target's delay and DOA (uncorrelated), for many frames.
+
+    Parameters
+    ----------
+    snr : array_like
+        Per-sample SNR ``|a|^2 / sigma^2`` (linear, not dB), e.g. estimated. Any shape;
+        broadcast against ``doa_rad`` and the code's leading axes.
+    doa_rad : array_like
+        DOA theta in radians, |theta| < pi/2 (the angle bound grows as 1/cos^2 theta).
+    code : array_like, shape (L,) or (F, L)
+        Time-domain spreading code.
+    bandwidth_hz : float
+        Chip rate; ``df = bandwidth_hz / L``.
+    num_antennas : int
+        N.
+
+    Returns
+    -------
+    var_tau_s2 : ndarray
+        ``1 / (2 snr N E_s (2 pi df)^2 sigma_l^2)`` in s^2.
+    var_theta_rad2 : ndarray
+        ``6 / (snr pi^2 E_s N (N^2 - 1) cos^2 theta)`` in rad^2.
+    """
+    snr = _positive(snr, "snr")
+    theta = np.asarray(doa_rad, dtype=float)
+    if not np.all(np.isfinite(theta)) or np.any(np.abs(theta) >= np.pi / 2):
+        raise ValueError(f"doa_rad must lie strictly inside (-pi/2, pi/2), got {doa_rad}")
+    code_arr = np.asarray(code)
+    pw = _code_power(code_arr)
+    n_ant = _num_antennas(num_antennas)
+    length = pw.shape[1]
+    df = float(_positive(bandwidth_hz, "bandwidth_hz")) / length
+    l = np.arange(length, dtype=float)
+    e_s = pw.sum(-1)
+    w = pw / e_s[:, None]
+    var_l = (w * l * l).sum(-1) - (w * l).sum(-1) ** 2
+    if code_arr.ndim == 1:
+        e_s, var_l = e_s[0], var_l[0]
+    var_p = (n_ant**2 - 1) / 12.0
+    var_tau = 1.0 / (2.0 * snr * n_ant * e_s * (2 * np.pi * df) ** 2 * var_l)
+    var_u = 1.0 / (2.0 * snr * n_ant * e_s * np.pi**2 * var_p)
+    var_theta = var_u / np.cos(theta) ** 2
+    return np.broadcast_arrays(var_tau, var_theta)
+
+
+# --------------------------------------------------------------------------- geometry
+def _points(x, name: str, f: int | None = None) -> np.ndarray:
+    arr = np.asarray(x, dtype=float)
+    if arr.ndim == 1:
+        arr = arr[None, :]
+    if arr.ndim != 2 or arr.shape[-1] != 2 or (f is not None and arr.shape[0] not in (1, f)):
+        want = "(2,) or (F, 2)" if f is None else f"(2,) or ({f}, 2)"
+        raise ValueError(f"{name} must have shape {want}, got {np.shape(x)}")
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name} must be finite, got {x}")
+    return arr
+
+
+def _targets(x) -> np.ndarray:
+    arr = np.asarray(x, dtype=float)
+    if arr.ndim == 2:
+        arr = arr[None]
+    if arr.ndim != 3 or arr.shape[-1] != 2 or arr.shape[1] < 1:
+        raise ValueError(f"targets_xy must have shape (F, K, 2) or (K, 2), got {np.shape(x)}")
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"targets_xy must be finite, got {x}")
+    return arr
+
+
+def _geometry(targets_xy, radar_xy, coop_xy, broadside_rad):
+    """Delays, DOA and their Jacobians w.r.t. the target's world (x, y).
+
+    Returns tau_mono, tau_bi, theta (F, K) and G_mono, G_bi (F, K, 2, 2) with rows
+    (tau, theta) and columns (x, y).
+    """
+    tgt = _targets(targets_xy)
+    rad = _points(radar_xy, "radar_xy")[:, None, :]
+    coop = _points(coop_xy, "coop_xy")[:, None, :]
+    f = max(tgt.shape[0], rad.shape[0], coop.shape[0])
+    for name, arr in (("targets_xy", tgt), ("radar_xy", rad), ("coop_xy", coop)):
+        if arr.shape[0] not in (1, f):
+            raise ValueError(f"{name} has {arr.shape[0]} frames, others have {f}")
+    b = np.asarray(broadside_rad, dtype=float)
+    if b.ndim > 1 or (b.ndim == 1 and b.shape[0] not in (1, f)) or not np.all(np.isfinite(b)):
+        raise ValueError(f"broadside_rad must be a scalar or shape ({f},), got {broadside_rad}")
+    b = np.broadcast_to(b.reshape(-1, 1) if b.ndim else b, (f, 1))
+
+    d_r = tgt - rad
+    d_c = tgt - coop
+    rho_r = np.linalg.norm(d_r, axis=-1)
+    rho_c = np.linalg.norm(d_c, axis=-1)
+    if np.any(rho_r == 0) or np.any(rho_c == 0):
+        raise ValueError("targets must not coincide with the radar or the cooperator")
+    baseline = np.linalg.norm(coop - rad, axis=-1)
+    tau_mono = 2.0 * rho_r / SPEED_OF_LIGHT_M_S
+    tau_bi = (rho_r + rho_c - baseline) / SPEED_OF_LIGHT_M_S
+    theta = np.angle(np.exp(1j * (np.arctan2(d_r[..., 1], d_r[..., 0]) - b)))
+    e_r = d_r / rho_r[..., None]
+    e_c = d_c / rho_c[..., None]
+    g_theta = np.stack([-d_r[..., 1], d_r[..., 0]], axis=-1) / rho_r[..., None] ** 2
+    g_mono = np.stack([2.0 * e_r / SPEED_OF_LIGHT_M_S, g_theta], axis=-2)
+    g_bi = np.stack([(e_r + e_c) / SPEED_OF_LIGHT_M_S, g_theta], axis=-2)
+    tau_mono, tau_bi, theta = np.broadcast_arrays(tau_mono, tau_bi, theta)
+    return tau_mono, tau_bi, theta, g_mono, g_bi
+
+
+def location_jacobians(targets_xy, radar_xy, coop_xy, broadside_rad):
+    """Jacobians of (tau_mono, theta) and (tau_bi, theta) w.r.t. target location.
+
+    Parameters
+    ----------
+    targets_xy : array_like, shape (F, K, 2) or (K, 2)
+        Target positions, world frame, metres.
+    radar_xy, coop_xy : array_like, shape (F, 2) or (2,)
+        Receive array and cooperating transmitter positions, metres.
+    broadside_rad : float or array_like (F,)
+        Array broadside direction in the world frame (DOA = bearing - broadside).
+
+    Returns
+    -------
+    jac_mono, jac_bi : ndarray, shape (F, K, 2, 2)
+        Rows (tau [s], theta [rad]), columns (x, y): units s/m and rad/m.
+    """
+    _, _, _, g_mono, g_bi = _geometry(targets_xy, radar_xy, coop_xy, broadside_rad)
+    return g_mono, g_bi
+
+
+def _block_congruence(fim: np.ndarray, g: np.ndarray) -> np.ndarray:
+    """G^T J G with block-diagonal G: (F, 2K, 2K), (F, K, 2, 2) -> (F, 2K, 2K)."""
+    f, k = g.shape[:2]
+    j5 = fim.reshape(f, k, 2, k, 2)
+    out = np.einsum("fkai,fkalb,flbj->fkilj", g, j5, g)
+    return out.reshape(f, 2 * k, 2 * k)
+
+
+def location_fim(
+    targets_xy, radar_xy, coop_xy, broadside_rad, amplitude, code,
+    *,
+    bandwidth_hz: float,
+    num_antennas: int,
+    noise_var,
+    system: Literal["mono", "bi"],
+) -> np.ndarray:
+    """Location Fisher information of one system over all K targets.
+
+    Parameters
+    ----------
+    targets_xy, radar_xy, coop_xy, broadside_rad
+        As in :func:`location_jacobians`.
+    amplitude : array_like, complex, shape (F, K) or (K,)
+        Complex amplitudes of the chosen system.
+    code : array_like, shape (L,) or (F, L)
+        That system's spreading code.
+    bandwidth_hz, num_antennas, noise_var
+        As in :func:`param_fim`.
+    system : {'mono', 'bi'}
+        Which delay the system measures.
+
+    Returns
+    -------
+    fim : ndarray, shape (F, 2K, 2K)
+        ``G^T J G`` in target-major order ``[x_1, y_1, ..., x_K, y_K]``, m^-2,
+        off-diagonal (inter-target) blocks included.
+    """
+    if system not in ("mono", "bi"):
+        raise ValueError(f"system must be 'mono' or 'bi', got {system!r}")
+    tau_m, tau_b, theta, g_m, g_b = _geometry(targets_xy, radar_xy, coop_xy, broadside_rad)
+    tau, g = (tau_m, g_m) if system == "mono" else (tau_b, g_b)
+    amp = _as_fk(amplitude, "amplitude", complex_ok=True)
+    if amp.shape[1] != tau.shape[1] or amp.shape[0] not in (1, tau.shape[0]):
+        raise ValueError(f"amplitude must have shape (F, {tau.shape[1]}), got {np.shape(amplitude)}")
+    if np.any(np.abs(theta) >= np.pi / 2):
+        raise ValueError(f"targets must lie in front of the array (|DOA| < pi/2), got DOA {theta}")
+    fim = param_fim(
+        tau, theta, np.broadcast_to(amp, tau.shape), code,
+        bandwidth_hz=bandwidth_hz, num_antennas=num_antennas, noise_var=noise_var,
+    )
+    return _block_congruence(fim, g)
+
+
+def location_crb(
+    targets_xy, radar_xy, coop_xy, broadside_rad, amp_mono, amp_bi, code_mono, code_bi,
+    *,
+    bandwidth_hz: float,
+    num_antennas: int,
+    noise_var_mono,
+    noise_var_bi,
+    system: Literal["mono", "bi", "joint"],
+) -> np.ndarray:
+    """CRB covariance of each target's world location.
+
+    Parameters
+    ----------
+    targets_xy : array_like, shape (F, K, 2) or (K, 2)
+        True target positions, metres.
+    radar_xy, coop_xy : array_like, shape (F, 2) or (2,)
+        Receive array and cooperating transmitter, metres.
+    broadside_rad : float or array_like (F,)
+        Array broadside direction, world frame.
+    amp_mono, amp_bi : array_like, complex, shape (F, K) or (K,)
+        Amplitudes alpha_k, beta_k. ``amp_bi``/``code_bi`` are unused for 'mono' and
+        ``amp_mono``/``code_mono`` for 'bi'.
+    code_mono, code_bi : array_like, shape (L,) or (F, L)
+        Spreading codes (lengths may differ).
+    bandwidth_hz : float
+        Chip rate of both systems.
+    num_antennas : int
+        N.
+    noise_var_mono, noise_var_bi : float or array_like (F,)
+        Noise variance per sample of each system.
+    system : {'mono', 'bi', 'joint'}
+        'joint' adds the two location FIMs (independent noise, separate amplitudes).
+
+    Returns
+    -------
+    crb : ndarray, shape (F, K, 2, 2)
+        Diagonal (x, y) blocks of the inverse of the full 2K x 2K location FIM, m^2.
+    """
+    if system not in ("mono", "bi", "joint"):
+        raise ValueError(f"system must be 'mono', 'bi' or 'joint', got {system!r}")
+    common = dict(bandwidth_hz=bandwidth_hz, num_antennas=num_antennas)
+    geo = (targets_xy, radar_xy, coop_xy, broadside_rad)
+    fim = 0.0
+    if system in ("mono", "joint"):
+        fim = fim + location_fim(*geo, amp_mono, code_mono, noise_var=noise_var_mono,
+                                 system="mono", **common)
+    if system in ("bi", "joint"):
+        fim = fim + location_fim(*geo, amp_bi, code_bi, noise_var=noise_var_bi,
+                                 system="bi", **common)
+    return _diag_blocks(_inv_sym(fim), fim.shape[-1] // 2)
+
+
+def crb_trace(crb) -> np.ndarray:
+    """Scalar bound on E|x_hat - x|^2: the trace of (..., 2, 2) blocks -> (...)."""
+    crb = np.asarray(crb)
+    if crb.ndim < 2 or crb.shape[-2:] != (2, 2):
+        raise ValueError(f"crb must have shape (..., 2, 2), got {crb.shape}")
+    return np.trace(crb, axis1=-2, axis2=-1)
+
+
+# --------------------------------------------------------------------------- paper setup
+PAPER_TARGETS_XY = np.array([[15.81, 11.87], [35.92, 5.86], [21.7, -18.48], [33.8, -25.3]])
+PAPER_AMPLITUDE_RATIOS = np.array([1.0, 0.8, 0.6, 0.4])
+
+
+def paper_setup_crb(snr_r_db=(0.0, 10.0, 20.0, 30.0), snr_c_db: float = 30.0, *,
+                    code_mono=None, code_bi=None, seed: int = 0):
+    """Per-target location CRB traces at the paper's Section IV setup.
+
+    Radar (0, 0) broadside +x, cooperator (30, 0), 150 MHz, L = 50, N = 10, the four
+    targets with amplitude ratios 1 : 0.8 : 0.6 : 0.4 (real, in phase) in both systems,
+    sigma^2 = 1 in both. Unless given, the codes are
+    ``2 * np.random.default_rng(seed).integers(0, 2, size=(2, 50)) - 1`` (row 0 mono,
+    row 1 bi-static).
+
+    Returns
+    -------
+    dict
+        ``snr_r_db`` (S,), and ``mono``, ``bi``, ``joint`` each (S, 4): trace of the
+        per-target location CRB in m^2.
+    """
+    length = 50
+    if code_mono is None or code_bi is None:
+        codes = 2.0 * np.random.default_rng(seed).integers(0, 2, size=(2, length)) - 1.0
+        code_mono = codes[0] if code_mono is None else code_mono
+        code_bi = codes[1] if code_bi is None else code_bi
+    snr_r_db = np.atleast_1d(np.asarray(snr_r_db, dtype=float))
+    f = snr_r_db.size
+    amp_mono = np.sqrt(10 ** (snr_r_db / 10))[:, None] * PAPER_AMPLITUDE_RATIOS
+    amp_bi = np.broadcast_to(np.sqrt(10 ** (snr_c_db / 10)) * PAPER_AMPLITUDE_RATIOS, (f, 4))
+    targets = np.broadcast_to(PAPER_TARGETS_XY, (f, 4, 2))
+    out = {"snr_r_db": snr_r_db}
+    for system in ("mono", "bi", "joint"):
+        crb = location_crb(
+            targets, np.zeros(2), np.array([30.0, 0.0]), 0.0, amp_mono, amp_bi,
+            code_mono, code_bi, bandwidth_hz=150e6, num_antennas=10,
+            noise_var_mono=1.0, noise_var_bi=1.0, system=system,
+        )
+        out[system] = crb_trace(crb)
+    return out
