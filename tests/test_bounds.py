@@ -329,6 +329,8 @@ def test_bad_inputs_raise_with_value():
         bounds.param_fim([1e-7], [1.6], [1.0], code, **kw)
     with pytest.raises(ValueError, match=r"\(3, 4, 5\)"):
         bounds.param_fim(np.zeros((3, 4, 5)), [0.1], [1.0], code, **kw)
+    with pytest.raises(ValueError, match="identical"):
+        bounds.param_fim([[1e-7, 1e-7]], [[0.1, 0.1]], [[1.0, 2.0]], code, **kw)
     with pytest.raises(ValueError, match="noise_var"):
         bounds.param_fim([1e-7], [0.1], [1.0], code, bandwidth_hz=BW_HZ, num_antennas=N,
                          noise_var=-1.0)
@@ -340,3 +342,29 @@ def test_bad_inputs_raise_with_value():
         bounds.location_crb([[10.0, 1.0]], [0.0, 0.0], [30.0, 0.0], 0.0, [1.0], [1.0], code,
                             code, bandwidth_hz=BW_HZ, num_antennas=N, noise_var_mono=1.0,
                             noise_var_bi=1.0, system="both")
+
+
+def test_paper_setup_crb_table():
+    table = bounds.paper_setup_crb((0.0, 10.0))
+    assert table["mono"].shape == table["bi"].shape == table["joint"].shape == (2, 4)
+    # All mono-static amplitudes scale together, so its bound scales as 1 / SNR_r exactly;
+    # the bi-static one does not depend on SNR_r.
+    np.testing.assert_allclose(table["mono"][0], 10 * table["mono"][1], rtol=1e-9)
+    np.testing.assert_allclose(table["bi"][0], table["bi"][1], rtol=1e-12)
+    assert np.all(table["joint"] < np.minimum(table["mono"], table["bi"]))
+
+
+def test_per_frame_noise_var_and_code_broadcast():
+    rng = np.random.default_rng(6)
+    f, k = 3, 2
+    codes = 2.0 * rng.integers(0, 2, size=(f, L)) - 1.0
+    delay = rng.uniform(0, 1, (f, k)) / DF_HZ
+    doa = rng.uniform(-1, 1, (f, k))
+    amp = rng.uniform(1, 2, (f, k)) + 0j
+    noise = np.array([0.5, 1.0, 4.0])
+    fim = bounds.param_fim(delay, doa, amp, codes, bandwidth_hz=BW_HZ, num_antennas=N,
+                           noise_var=noise)
+    for i in range(f):
+        one = bounds.param_fim(delay[i], doa[i], amp[i], codes[i], bandwidth_hz=BW_HZ,
+                               num_antennas=N, noise_var=1.0)[0]
+        np.testing.assert_allclose(fim[i], one / noise[i], rtol=1e-12)

@@ -39,9 +39,9 @@ For K = 1 write ``h = a kron v``, ``t = dh/dnu = a kron (c_nu l v)``,
 ``q = dh/dtheta = (c_th p a) kron v`` (``c_nu = -j 2 pi``, ``c_th = -j pi cos theta``).
 The projection removes the mean of ``l`` (weighted by the code's power spectrum) and of
 ``p`` (uniform over the array), and the cross term vanishes exactly:
-``t^H P q = t^H q - (t^H h)(h^H q) / h^H h
-= conj(c_nu) c_th A_1 B_1 - conj(c_nu) A_0 B_1 c_th A_1 B_0 / (A_0 B_0) = 0``. With ``snr = |a|^2 / sigma^2``,
-``E_s = sum_l |s_l|^2`` (= L for a +-1 code), the code's spectral spread
+``t^H P q = t^H q - (t^H h)(h^H q) / h^H h``
+``= conj(c_nu) c_th A_1 B_1 - conj(c_nu) A_0 B_1 c_th A_1 B_0 / (A_0 B_0) = 0``.
+With ``snr = |a|^2 / sigma^2``, ``E_s = sum_l |s_l|^2`` (= L for a +-1 code), the code's spectral spread
 ``sigma_l^2 = sum_l l^2 w_l - (sum_l l w_l)^2`` with ``w_l = |s_l|^2 / E_s`` and the
 array's ``sigma_p^2 = (N^2 - 1) / 12``:
 
@@ -49,7 +49,9 @@ array's ``sigma_p^2 = (N^2 - 1) / 12``:
     var(u)     >= 1 / (2 snr N E_s pi^2 sigma_p^2) = 6 / (snr pi^2 E_s N (N^2-1))
     var(theta) >= var(u) / cos(theta)^2                                    [rad^2]
 
-and the two are uncorrelated. (For a flat spectrum sigma_l^2 = (L^2 - 1) / 12.)
+and the two are uncorrelated. (For a flat spectrum sigma_l^2 = (L^2 - 1) / 12.) The
+bins are labelled l = 0..L-1 as in the model the simulator draws from; for a non-flat
+spectrum sigma_l^2 depends on that labelling, so the bound is the bound of that model.
 
 Location
 --------
@@ -67,8 +69,9 @@ blocks included. The two systems have independent noise and separate amplitudes,
 ``J_joint = J_loc,mono + J_loc,bi``. The location CRB is the diagonal 2x2 block of the
 inverse; the bound on ``E|x_hat - x|^2`` is its trace (``crb_trace``).
 
-Scaling: all inverses equilibrate by the diagonal first (tau is in seconds, 1e-18
-magnitudes next to O(1) angles), which makes them exact to rounding for these sizes.
+Scaling: all inverses equilibrate by the diagonal first (tau is in seconds: FIM entries
+~1e20 s^-2 next to ~1e5 rad^-2), so the inversion error is set by the conditioning of
+the correlation structure, not by the units.
 """
 
 from __future__ import annotations
@@ -77,6 +80,7 @@ from typing import Literal
 
 import numpy as np
 
+# Same value as harness.radar.waveform.SPEED_OF_LIGHT_M_S; import it from there once on main.
 SPEED_OF_LIGHT_M_S = 299_792_458.0
 
 __all__ = [
@@ -276,6 +280,16 @@ def _fim_nu_theta(nu, theta, amp, pw, n_ant) -> np.ndarray:
     dh = np.conj(amp)[:, :, None, None] * dh
     dd = dd.reshape(f, 2 * k, 2 * k)
     dh = dh.reshape(f, 2 * k, k)
+    # Coincident targets make H rank deficient (amplitudes unidentifiable); rounding
+    # would hide that from solve(), so test the normalised Gram's smallest eigenvalue.
+    dg = np.sqrt(np.real(np.diagonal(g_hh, axis1=-2, axis2=-1)))
+    min_ev = np.linalg.eigvalsh(g_hh / (dg[:, :, None] * dg[:, None, :]))[:, 0]
+    if np.any(min_ev < 1e-12):
+        bad = np.flatnonzero(min_ev < 1e-12)
+        raise ValueError(
+            f"targets with identical (delay, DOA) make the amplitudes unidentifiable; "
+            f"frames {bad.tolist()}, nu={nu[bad].tolist()}, theta={theta[bad].tolist()}"
+        )
     proj = dh @ np.linalg.solve(g_hh, np.conj(np.swapaxes(dh, -1, -2)))
     out = np.real(dd - proj)
     return 0.5 * (out + np.swapaxes(out, -1, -2))
