@@ -66,7 +66,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--estimator", choices=ESTIMATORS, default="nomp", help="delay/DOA estimator (default nomp)")
     _grid(p)
     p.add_argument("--association", choices=tuple(ASSOCIATIONS), default="hungarian", help="default hungarian")
-    p.add_argument("--fusion", choices=tuple(FUSIONS), default="amplitude", help="default amplitude")
+    p.add_argument("--fusion", choices=tuple(FUSIONS), default="covariance",
+                   help="default covariance; 'amplitude' is the paper's eq. (29)")
     p.set_defaults(func=_cmd_localize)
     return parser
 

@@ -21,7 +21,10 @@ from harness.metrics import match_to_truth
 from harness.radar.signal import observe
 from harness.radar.waveform import Waveform, code_spectrum, random_code
 
-__all__ = ["PaperSetup", "MethodSpec", "PAPER_METHODS", "Trials", "simulate_trials", "mse_table", "location_image"]
+__all__ = [
+    "PaperSetup", "MethodSpec", "PAPER_METHODS", "REFINED_METHODS", "ALL_METHODS", "Trials", "simulate_trials",
+    "trial_crb", "mse_table", "crb_ratio_table", "location_image", "run_paper",
+]
 
 
 @dataclass(frozen=True)
@@ -59,6 +62,12 @@ PAPER_METHODS: tuple[MethodSpec, ...] = (
     MethodSpec("coop-exhaustive", "coop", association="exhaustive"),
     MethodSpec("coop-greedy", "coop", association="greedy"),
 )
+#: Beyond the paper: the refined estimator alone and the default cooperative localizer.
+REFINED_METHODS: tuple[MethodSpec, ...] = (
+    MethodSpec("mono-nomp", "mono", estimator="nomp"),
+    MethodSpec("coop-nomp", "coop", estimator="nomp", association="hungarian", fusion="covariance"),
+)
+ALL_METHODS = PAPER_METHODS + REFINED_METHODS
 
 
 @dataclass(frozen=True)
@@ -104,6 +113,27 @@ def simulate_trials(
     return Trials(y_r, y_c, amp_r, amp_c, nv_r, nv_c, codes[0], codes[1])
 
 
+def trial_crb(setup: PaperSetup, tr: Trials) -> dict[str, np.ndarray]:
+    """Location CRB trace (m^2) per target, averaged over the trials' own amplitudes.
+
+    The MSE averages each trial's squared error, and each trial's error is bounded by its
+    own CRB (which depends on the target phases through the inter-target terms), so the
+    mean of the per-trial bounds is the bound on the MSE.
+    """
+    from harness.localize.bounds import crb_trace, location_crb
+
+    wf = setup.waveform
+    T, K = tr.amp_mono.shape
+    kw = dict(bandwidth_hz=wf.bandwidth_hz, num_antennas=wf.num_antennas,
+              noise_var_mono=tr.noise_var_mono, noise_var_bi=tr.noise_var_bi)
+    args = (np.broadcast_to(setup.targets, (T, K, 2)), np.asarray(setup.radar_xy, float),
+            np.asarray(setup.coop_xy, float), setup.broadside_rad, tr.amp_mono, tr.amp_bi, tr.code_mono, tr.code_bi)
+    return {
+        "crb-mono": crb_trace(location_crb(*args, system="mono", **kw)).mean(0),
+        "crb-joint": crb_trace(location_crb(*args, system="joint", **kw)).mean(0),
+    }
+
+
 def _run_methods(setup: PaperSetup, tr: Trials, methods, grid) -> dict[str, np.ndarray]:
     """Squared errors (T, K) of each method, matched to truth by minimum total squared error."""
     wf = setup.waveform
@@ -135,7 +165,8 @@ def mse_table(
     trials: int = 200,
     seed: int = 0,
     grid: tuple[int, int] = (256, 256),
-    methods=PAPER_METHODS,
+    methods=ALL_METHODS,
+    with_crb: bool = True,
     progress=None,
 ) -> pd.DataFrame:
     """Fig. 3 data: location MSE per target, SNR_r and method.
@@ -152,6 +183,8 @@ def mse_table(
     grid : (M_tau, M_theta)
         FFT grid of the paper's estimator.
     methods : sequence of MethodSpec
+    with_crb : bool
+        Add the rows ``crb-mono`` and ``crb-joint`` (see :func:`trial_crb`).
     progress : callable, optional
         Called with no argument after each SNR point.
 
@@ -167,11 +200,33 @@ def mse_table(
     rows = []
     for snr, ss in zip(snr_r_db, streams):
         tr = simulate_trials(setup, float(snr), int(trials), np.random.default_rng(ss), codes)
-        for name, sq in _run_methods(setup, tr, methods, grid).items():
-            for k, mse in enumerate(np.nanmean(sq, axis=0)):
-                rows.append({"snr_r_db": float(snr), "target": k + 1, "method": name, "mse_m2": float(mse)})
+        curves = {name: np.nanmean(sq, axis=0) for name, sq in _run_methods(setup, tr, methods, grid).items()}
+        if with_crb:
+            curves.update(trial_crb(setup, tr))
+        for name, mse in curves.items():
+            for k, v in enumerate(mse):
+                rows.append({"snr_r_db": float(snr), "target": k + 1, "method": name, "mse_m2": float(v)})
         if progress is not None:
             progress()
+    return pd.DataFrame(rows)
+
+
+#: Rows of the MSE / CRB table: (method, bound it is compared with).
+CRB_RATIOS = (("coop-exhaustive", "crb-joint"), ("mono-nomp", "crb-mono"), ("coop-nomp", "crb-joint"))
+
+
+def crb_ratio_table(table: pd.DataFrame, snr_r_db=(0.0, 10.0, 20.0, 30.0)) -> pd.DataFrame:
+    """MSE / CRB per target for each (method, bound) of :data:`CRB_RATIOS` at the given SNRs."""
+    wide = table.pivot_table(index=["snr_r_db", "target"], columns="method", values="mse_m2")
+    rows = []
+    for method, bound in CRB_RATIOS:
+        if method not in wide or bound not in wide:
+            continue
+        for snr in snr_r_db:
+            if snr not in wide.index.get_level_values(0):
+                continue
+            r = (wide.loc[snr, method] / wide.loc[snr, bound]).to_dict()
+            rows.append({"method": method, "bound": bound, "snr_r_db": snr, **{f"target_{k}": v for k, v in r.items()}})
     return pd.DataFrame(rows)
 
 
@@ -246,8 +301,8 @@ def fig2_data(setup: PaperSetup, seed: int, grid, *, snr_r_db: float = 25.0, pix
 
 
 def run_paper(*, out, trials: int = 200, snr_r_db=tuple(range(-10, 31, 5)), grid=(256, 256), seed: int = 0,
-              methods=PAPER_METHODS, setup: PaperSetup = PaperSetup(), progress: bool = True) -> pd.DataFrame:
-    """Write ``fig2.png``, ``fig3.png`` and ``fig3_mse.csv`` into ``out``; print the table."""
+              methods=ALL_METHODS, setup: PaperSetup = PaperSetup(), progress: bool = True) -> pd.DataFrame:
+    """Write ``fig2.png``, ``fig3.png``, ``fig3_mse.csv`` and ``crb_ratio.csv`` into ``out``; print them."""
     from pathlib import Path
 
     from harness.errors import UserError
@@ -279,5 +334,13 @@ def run_paper(*, out, trials: int = 200, snr_r_db=tuple(range(-10, 31, 5)), grid
         paper_fig3(tmp, table, "Location MSE versus SNR_r (SNR_c = 30 dB)", caption)
     wide = table.pivot_table(index=["target", "snr_r_db"], columns="method", values="mse_m2", sort=False)
     print(wide.to_string(float_format=lambda v: f"{v:.3g}"))
-    print(f"wrote {out / 'fig2.png'}, {out / 'fig3.png'}, {out / 'fig3_mse.csv'}")
+    ratios = crb_ratio_table(table)
+    written = [out / "fig2.png", out / "fig3.png", out / "fig3_mse.csv"]
+    if len(ratios):
+        with atomic_path(out / "crb_ratio.csv") as tmp:
+            ratios.to_csv(tmp, index=False, float_format="%.4g")
+        written.append(out / "crb_ratio.csv")
+        print("\nMSE / CRB per target:")
+        print(ratios.to_string(index=False, float_format=lambda v: f"{v:.2f}"))
+    print("wrote " + ", ".join(str(p) for p in written))
     return table

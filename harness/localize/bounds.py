@@ -80,8 +80,7 @@ from typing import Literal
 
 import numpy as np
 
-# Same value as harness.radar.waveform.SPEED_OF_LIGHT_M_S; import it from there once on main.
-SPEED_OF_LIGHT_M_S = 299_792_458.0
+from harness.radar.waveform import SPEED_OF_LIGHT_M_S
 
 __all__ = [
     "SPEED_OF_LIGHT_M_S",
@@ -334,7 +333,8 @@ def single_target_param_crb(snr, doa_rad, code, *, bandwidth_hz: float, num_ante
     doa_rad : array_like
         DOA theta in radians, |theta| < pi/2 (the angle bound grows as 1/cos^2 theta).
     code : array_like, shape (L,) or (F, L)
-        Time-domain spreading code.
+        Time-domain spreading code; a code per frame pairs with the leading axis of ``snr``
+        (``snr`` of shape (F, K) with codes (F, L)).
     bandwidth_hz : float
         Chip rate; ``df = bandwidth_hz / L``.
     num_antennas : int
@@ -362,6 +362,10 @@ def single_target_param_crb(snr, doa_rad, code, *, bandwidth_hz: float, num_ante
     var_l = (w * l * l).sum(-1) - (w * l).sum(-1) ** 2
     if code_arr.ndim == 1:
         e_s, var_l = e_s[0], var_l[0]
+    else:
+        # A code per frame (F, L) pairs with the leading axis of snr (F, ...).
+        extra = (1,) * max(np.ndim(snr) - 1, 0)
+        e_s, var_l = e_s.reshape(e_s.shape + extra), var_l.reshape(var_l.shape + extra)
     var_p = (n_ant**2 - 1) / 12.0
     var_tau = 1.0 / (2.0 * snr * n_ant * e_s * (2 * np.pi * df) ** 2 * var_l)
     var_u = 1.0 / (2.0 * snr * n_ant * e_s * np.pi**2 * var_p)

@@ -2,7 +2,18 @@
 
 Each method maps the paired estimates of F frames to one location per pair:
 
-- ``amplitude``: the paper's eq. (29), weights ``|alpha_k|`` and ``|beta_k|``.
+- ``amplitude``: the paper's eq. (29), weights ``|alpha_k|`` and ``|beta_k|``. It ignores
+  that both systems measure the angle equally poorly (the same array) and the delay very
+  well, so it averages along the direction where one estimate is far better than the other.
+- ``covariance``: each system's location covariance ``C = J diag(var_tau, var_theta) J^T``,
+  with the single-target CRB of (tau, theta) at the *estimated* SNR ``|a|^2 / sigma_hat^2``
+  (:func:`harness.localize.bounds.single_target_param_crb`) and ``J`` the Jacobian of the
+  location formula (eq. 23 or the ellipse) at the estimate; fused by inverse covariances,
+  ``x = (C_r^-1 + C_c^-1)^-1 (C_r^-1 x_r + C_c^-1 x_c)``.
+- ``wls``: one location fitted to both delays and both angles,
+  ``min_x sum_m (z_m - h_m(x))^2 / var_m`` over ``z = (tau_r, theta_r, tau_c, theta_c)``, by
+  Gauss-Newton from the ``covariance`` result. It uses the exact forward model, so it stays
+  right where the location formulas are strongly non-linear (close to the baseline).
 """
 
 from __future__ import annotations
@@ -12,7 +23,10 @@ from typing import Callable
 
 import numpy as np
 
+from harness.localize.bounds import location_jacobians, single_target_param_crb
 from harness.localize.estimate import Estimates
+from harness.localize.geometry import delay_bi_s, delay_mono_s, doa_rad
+from harness.radar.waveform import SPEED_OF_LIGHT_M_S as C0
 
 __all__ = ["FUSIONS", "FusionInputs", "fuse"]
 
@@ -29,8 +43,8 @@ class FusionInputs:
         The paired per-system estimates, arrays of shape (F, P).
     radar_xy, coop_xy : ndarray, shape (F, 2)
     broadside_rad : ndarray, shape (F,)
-    spectrum_mono, spectrum_bi : ndarray, shape (F or 1, L)
-        Frequency-domain codes.
+    code_mono, code_bi : ndarray, shape (L,) or (F, L)
+        Time-domain spreading codes.
     bandwidth_hz : float
     num_antennas : int
     """
@@ -42,8 +56,8 @@ class FusionInputs:
     radar_xy: np.ndarray
     coop_xy: np.ndarray
     broadside_rad: np.ndarray
-    spectrum_mono: np.ndarray
-    spectrum_bi: np.ndarray
+    code_mono: np.ndarray
+    code_bi: np.ndarray
     bandwidth_hz: float
     num_antennas: int
 
@@ -56,8 +70,102 @@ def _amplitude(inp: FusionInputs) -> np.ndarray:
     return np.where(total > 0, (wa * inp.xy_mono + wb * inp.xy_bi) / safe, 0.5 * (inp.xy_mono + inp.xy_bi))
 
 
+# Keep angles off endfire, where the DOA bound diverges (1 / cos^2 theta).
+_MAX_ABS_DOA = np.pi / 2 - 1e-3
+
+
+def _mono_jacobian(est: Estimates, broadside):
+    """d(x, y) / d(tau, theta) of eq. (23), (F, P, 2, 2), columns (tau, theta)."""
+    rho = 0.5 * C0 * est.delay_s
+    phi = broadside[:, None] + est.doa_rad
+    e = np.stack([np.cos(phi), np.sin(phi)], -1)
+    e_perp = np.stack([-np.sin(phi), np.cos(phi)], -1)
+    return np.stack([0.5 * C0 * e, rho[..., None] * e_perp], -1)
+
+
+def _bi_jacobian(est: Estimates, radar_xy, coop_xy, broadside):
+    """d(x, y) / d(tau, theta) of the ellipse location, (F, P, 2, 2), columns (tau, theta)."""
+    bvec = coop_xy - radar_xy
+    base = np.linalg.norm(bvec, axis=-1)[:, None]
+    phi_b = np.arctan2(bvec[:, 1], bvec[:, 0])[:, None]
+    phi = broadside[:, None] + est.doa_rad
+    D = C0 * np.clip(est.delay_s, 0, None) + base
+    den = np.maximum(D - base * np.cos(phi - phi_b), 1e-9)
+    d1 = (D**2 - base**2) / (2 * den)
+    dd_dD = (2 * D * den - (D**2 - base**2)) / (2 * den**2)
+    dd_dg = -(D**2 - base**2) * base * np.sin(phi - phi_b) / (2 * den**2)
+    e = np.stack([np.cos(phi), np.sin(phi)], -1)
+    e_perp = np.stack([-np.sin(phi), np.cos(phi)], -1)
+    return np.stack([C0 * dd_dD[..., None] * e, dd_dg[..., None] * e + d1[..., None] * e_perp], -1)
+
+
+def _inv2(m):
+    a, b, c, d = m[..., 0, 0], m[..., 0, 1], m[..., 1, 0], m[..., 1, 1]
+    det = a * d - b * c
+    det = np.where(np.abs(det) > 0, det, np.finfo(float).tiny)
+    return np.stack([np.stack([d, -b], -1), np.stack([-c, a], -1)], -2) / det[..., None, None]
+
+
+def _location_covariances(inp: FusionInputs):
+    out = []
+    for est, code, jac in (
+        (inp.mono, inp.code_mono, _mono_jacobian(inp.mono, inp.broadside_rad)),
+        (inp.bi, inp.code_bi, _bi_jacobian(inp.bi, inp.radar_xy, inp.coop_xy, inp.broadside_rad)),
+    ):
+        snr = np.abs(est.amplitude) ** 2 / np.maximum(est.noise_var, np.finfo(float).tiny)[:, None]
+        var_tau, var_theta = single_target_param_crb(
+            np.maximum(snr, 1e-12), np.clip(est.doa_rad, -_MAX_ABS_DOA, _MAX_ABS_DOA), code,
+            bandwidth_hz=inp.bandwidth_hz, num_antennas=inp.num_antennas,
+        )
+        cov = np.einsum("fpik,fpk,fpjk->fpij", jac, np.stack([var_tau, var_theta], -1), jac)
+        # A ridge far below any error that matters keeps degenerate geometry invertible.
+        cov = cov + 1e-12 * np.eye(2)
+        out.append((cov, var_tau, var_theta))
+    return out
+
+
+def _covariance(inp: FusionInputs) -> np.ndarray:
+    (c_r, _, _), (c_c, _, _) = _location_covariances(inp)
+    i_r, i_c = _inv2(c_r), _inv2(c_c)
+    rhs = np.einsum("fpij,fpj->fpi", i_r, inp.xy_mono) + np.einsum("fpij,fpj->fpi", i_c, inp.xy_bi)
+    return np.einsum("fpij,fpj->fpi", _inv2(i_r + i_c), rhs)
+
+
+def _wrap_angle(a):
+    return np.mod(a + np.pi, 2 * np.pi) - np.pi
+
+
+def _wls(inp: FusionInputs, *, iterations: int = 3) -> np.ndarray:
+    (c_r, vt_r, vth_r), (c_c, vt_c, vth_c) = _location_covariances(inp)
+    i_r, i_c = _inv2(c_r), _inv2(c_c)
+    rhs = np.einsum("fpij,fpj->fpi", i_r, inp.xy_mono) + np.einsum("fpij,fpj->fpi", i_c, inp.xy_bi)
+    x = np.einsum("fpij,fpj->fpi", _inv2(i_r + i_c), rhs)
+    z = np.stack([inp.mono.delay_s, inp.mono.doa_rad, inp.bi.delay_s, inp.bi.doa_rad], -1)  # (F, P, 4)
+    wgt = 1.0 / np.stack([vt_r, vth_r, vt_c, vth_c], -1)
+    for _ in range(iterations):
+        pred = np.stack(
+            [
+                delay_mono_s(x, inp.radar_xy),
+                doa_rad(x, inp.radar_xy, inp.broadside_rad),
+                delay_bi_s(x, inp.radar_xy, inp.coop_xy),
+                doa_rad(x, inp.radar_xy, inp.broadside_rad),
+            ],
+            -1,
+        )
+        res = z - pred
+        res[..., 1::2] = _wrap_angle(res[..., 1::2])
+        g_mono, g_bi = location_jacobians(x, inp.radar_xy, inp.coop_xy, inp.broadside_rad)
+        jac = np.concatenate([g_mono, g_bi], axis=-2)  # (F, P, 4, 2): rows tau_r, th, tau_c, th
+        normal = np.einsum("fpmi,fpm,fpmj->fpij", jac, wgt, jac)
+        grad = np.einsum("fpmi,fpm,fpm->fpi", jac, wgt, res)
+        x = x + np.einsum("fpij,fpj->fpi", _inv2(normal), grad)
+    return x
+
+
 FUSIONS: dict[str, Callable[[FusionInputs], np.ndarray]] = {
     "amplitude": _amplitude,
+    "covariance": _covariance,
+    "wls": _wls,
 }
 
 

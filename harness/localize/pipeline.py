@@ -15,7 +15,6 @@ from harness.localize.associate import ASSOCIATIONS, associate
 from harness.localize.estimate import DEFAULT_GRID, ESTIMATORS, Estimates, estimate
 from harness.localize.fuse import FUSIONS, FusionInputs, fuse
 from harness.localize.geometry import bistatic_location, mono_location
-from harness.radar.waveform import code_spectrum
 
 __all__ = ["LocalizerOptions", "Localization", "localize", "combine", "PAPER_OPTIONS"]
 
@@ -38,7 +37,7 @@ class LocalizerOptions:
     estimator: str = "nomp"
     grid: tuple[int, int] | None = None
     association: str = "hungarian"
-    fusion: str = "amplitude"
+    fusion: str = "covariance"
     workers: int | None = field(default=None, compare=False)
 
     def __post_init__(self) -> None:
@@ -155,7 +154,7 @@ def combine(
     bandwidth_hz: float,
     num_antennas: int,
     association: str = "hungarian",
-    fusion: str = "amplitude",
+    fusion: str = "covariance",
 ) -> Localization:
     """Second step of the localizer: locate each system's estimates, associate and fuse them.
 
@@ -173,12 +172,11 @@ def combine(
     paired = match >= 0
     if kr and kc:
         idx = np.where(paired, match, 0)
-        spec = lambda c: np.atleast_2d(code_spectrum(c))  # noqa: E731
         fused = fuse(
             FusionInputs(
                 xy_mono=xy_r, xy_bi=np.take_along_axis(xy_c, idx[..., None], axis=1), mono=est_r,
                 bi=_take(est_c, idx), radar_xy=radar_xy, coop_xy=coop_xy, broadside_rad=broadside,
-                spectrum_mono=spec(code_mono), spectrum_bi=spec(code_bi), bandwidth_hz=bandwidth_hz,
+                code_mono=np.asarray(code_mono), code_bi=np.asarray(code_bi), bandwidth_hz=bandwidth_hz,
                 num_antennas=num_antennas,
             ),
             method=fusion,
