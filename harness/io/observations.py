@@ -47,14 +47,16 @@ def read_observation(path: str | os.PathLike) -> Observation:
         return UserError(f"{path}: {key}: {msg}")
 
     try:
-        with np.load(path, allow_pickle=False) as z:
-            if not isinstance(z, np.lib.npyio.NpzFile):
-                raise UserError(f"{path}: not an .npz archive (a single .npy array?)")
-            data = {k: z[k] for k in z.files}
-    except UserError:
-        raise
+        z = np.load(path, allow_pickle=False)
     except FileNotFoundError:
         raise UserError(f"{path}: no such file") from None
+    except (OSError, ValueError, zipfile.BadZipFile, EOFError) as exc:
+        raise UserError(f"{path}: not a readable .npz archive ({type(exc).__name__})") from None
+    if not isinstance(z, np.lib.npyio.NpzFile):
+        raise UserError(f"{path}: not an .npz archive (a single .npy array?)")
+    try:
+        with z:
+            data = {k: z[k] for k in z.files}
     except (OSError, ValueError, zipfile.BadZipFile, EOFError) as exc:
         raise UserError(f"{path}: not a readable .npz archive ({type(exc).__name__})") from None
 

@@ -1,0 +1,110 @@
+"""The command line, in-process: harness paper and harness localize (good and malformed files)."""
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from harness.cli import main
+from harness.io.observations import Observation, write_observation
+from harness.paper import PaperSetup, paper_codes, simulate_trials
+
+
+@pytest.fixture
+def obs_file(tmp_path):
+    setup = PaperSetup()
+    codes = paper_codes(1)
+    tr = simulate_trials(setup, 30.0, 1, np.random.default_rng(2), codes)
+    obs = Observation(tr.y_mono[0], tr.y_bi[0], codes[0], codes[1], 150e6, np.zeros(2), np.array([30.0, 0.0]), 4)
+    path = tmp_path / "obs.npz"
+    write_observation(path, obs)
+    return path
+
+
+def test_localize_writes_rows(obs_file, tmp_path):
+    out = tmp_path / "est.csv"
+    assert main(["localize", str(obs_file), str(obs_file), "--out", str(out)]) == 0
+    t = pd.read_csv(out)
+    assert list(t.columns) == ["file", "system", "rank", "x_m", "y_m", "delay_s", "doa_rad", "amplitude"]
+    assert len(t) == 2 * 3 * 4
+    coop = t[(t.system == "coop") & (t.file == str(obs_file))][["x_m", "y_m"]].to_numpy()
+    truth = PaperSetup().targets
+    # every true target has a cooperative estimate within 10 cm at SNR_r = 30 dB (CRB ~ mm)
+    d = np.linalg.norm(coop[:, None] - truth[None], axis=-1).min(0)
+    assert np.all(d < 0.1), d
+
+
+def test_localize_paper_method_option(obs_file, capsys):
+    assert main(["localize", str(obs_file), "--estimator", "fft", "--grid", "256", "256",
+                 "--association", "exhaustive", "--fusion", "amplitude"]) == 0
+    assert capsys.readouterr().out.startswith("file,system,rank")
+
+
+def _corrupt(path, **changes):
+    with np.load(path) as z:
+        d = {k: z[k] for k in z.files}
+    for k, v in changes.items():
+        if v is None:
+            d.pop(k)
+        else:
+            d[k] = v
+    np.savez(path, **d)
+
+
+@pytest.mark.parametrize(
+    "change, key, words",
+    [
+        (dict(y_bi=None), "y_bi", "missing"),
+        (dict(y_mono=np.zeros((10, 50, 2), complex)), "y_mono", "shape"),
+        (dict(code_mono=np.ones(49)), "code_mono", "shape"),
+        (dict(code_bi=np.full(50, 0.5)), "code_bi", "+1 and -1"),
+        (dict(num_targets=np.float64(2.5)), "num_targets", "positive integer"),
+        (dict(num_targets=np.int64(0)), "num_targets", "positive integer"),
+        (dict(radar_xy=np.array([0.0, np.nan])), "radar_xy", "non-finite"),
+        (dict(y_mono=np.full((10, 50), np.inf, complex)), "y_mono", "non-finite"),
+        (dict(bandwidth_hz=np.float64(-1.0)), "bandwidth_hz", "positive"),
+        (dict(coop_xy=np.zeros(3)), "coop_xy", "shape"),
+    ],
+)
+def test_localize_malformed(obs_file, tmp_path, capsys, change, key, words):
+    _corrupt(obs_file, **change)
+    out = tmp_path / "est.csv"
+    assert main(["localize", str(obs_file), "--out", str(out)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "Traceback" not in err
+    assert str(obs_file) in err and f": {key}:" in err and words in err, err
+    assert not out.exists()
+
+
+@pytest.mark.parametrize("content", [b"this is not a zip", None])
+def test_localize_not_npz(tmp_path, capsys, content):
+    path = tmp_path / "bad.npz"
+    if content is None:
+        np.save(tmp_path / "bad.npy", np.zeros(3))
+        path = tmp_path / "bad.npy"
+    else:
+        path.write_bytes(content)
+    assert main(["localize", str(path)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and str(path) in err and "npz" in err
+
+
+def test_localize_missing_file(tmp_path, capsys):
+    assert main(["localize", str(tmp_path / "nope.npz")]) == 2
+    assert "no such file" in capsys.readouterr().err
+
+
+def test_paper_small_run(tmp_path):
+    out = tmp_path / "paper"
+    assert main(["paper", "--trials", "4", "--snr-r", "0", "20", "--grid", "128", "64", "--out", str(out)]) == 0
+    for name in ("fig2.png", "fig3.png", "fig3_mse.csv", "crb_ratio.csv"):
+        assert (out / name).stat().st_size > 0
+    t = pd.read_csv(out / "fig3_mse.csv")
+    assert list(t.columns) == ["snr_r_db", "target", "method", "mse_m2"]
+    assert set(t.method) >= {"mono", "bi", "coop-exhaustive", "coop-greedy", "mono-nomp", "coop-nomp", "crb-mono", "crb-joint"}
+    assert len(t) == 2 * 4 * t.method.nunique()
+
+
+def test_paper_bad_grid(tmp_path, capsys):
+    assert main(["paper", "--grid", "10", "10", "--out", str(tmp_path / "p")]) == 2
+    assert "--grid" in capsys.readouterr().err
+    assert not (tmp_path / "p" / "fig2.png").exists()
