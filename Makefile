@@ -12,7 +12,7 @@ $(BIN)/harness: pyproject.toml
 	@touch $@
 
 run: $(BIN)/harness
-	$(BIN)/harness run
+	$(BIN)/harness paper
 
 paper: $(BIN)/harness
 	$(BIN)/harness paper
