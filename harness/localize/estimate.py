@@ -35,8 +35,9 @@ __all__ = ["Estimates", "estimate", "ESTIMATORS", "DEFAULT_GRID"]
 
 EstimatorName = Literal["fft", "nomp"]
 ESTIMATORS: tuple[str, ...] = ("fft", "nomp")
-#: Default (M_tau, M_theta) per estimator: the paper's fine grid; a 4x-oversampled one for nomp.
-DEFAULT_GRID: dict[str, tuple[int, int]] = {"fft": (256, 256), "nomp": (256, 64)}
+#: Default (M_tau, M_theta) per estimator: the paper's fine grid; for nomp about 3x oversampled
+#: (L = 50, N = 10), which refines to the CRB as well as a fine grid does (README).
+DEFAULT_GRID: dict[str, tuple[int, int]] = {"fft": (256, 256), "nomp": (128, 32)}
 
 
 @dataclass(frozen=True)
@@ -135,6 +136,56 @@ class _Model:
         a, b = self.phases(nu, u)
         return a.conj()[..., :, None] * (b.conj() * weight[:, None, :])[..., None, :]
 
+    def joint_refine(self, y, spectrum, nu, u, amp, *, iterations: int):
+        """Levenberg-Marquardt on all K targets at once: min ||y - sum_k a_k h_k(nu_k, u_k)||^2.
+
+        The real parameters per target are (Re a, Im a, nu, u). Every Jacobian column is
+        ``c p^mp l^ml h_k`` for small powers (mp, ml), so the normal matrix factors into
+        antenna sums times frequency sums (O(K^2 (N + L)) per frame) and only the gradient
+        touches the data. Converges quadratically where cyclic single-target passes crawl.
+        """
+        F, K = nu.shape
+        p, l = self.p, self.l
+        w = np.broadcast_to(self.w, (F, len(l)))
+        mp = np.array([0, 0, 0, 1])  # columns: Re a, Im a, d/dnu, d/du
+        ml = np.array([0, 0, 1, 0])
+
+        def residual(nu, u, amp):
+            a, b = self.phases(nu, u)
+            return y - np.einsum("fk,fkn,fkl->fnl", amp, a.conj(), b.conj() * spectrum[:, None, :])
+
+        r = residual(nu, u, amp)
+        cost = np.sum(np.abs(r) ** 2, axis=(1, 2))
+        lam = np.full(F, 1e-3)
+        eye = np.eye(4 * K)
+        for _ in range(iterations):
+            a, b = self.phases(nu, u)  # (F, K, N), (F, K, L)
+            ap = np.stack([np.einsum("fkn,fjn->fkj", a * p**m, a.conj()) for m in range(3)])
+            bl = np.stack([np.einsum("fkl,fjl->fkj", b * (w * l**m)[:, None, :], b.conj()) for m in range(3)])
+            gamma = np.stack([np.ones_like(amp), 1j * np.ones_like(amp), -2j * np.pi * amp, -1j * np.pi * amp], 1)
+            prod = ap[mp[:, None] + mp[None, :]] * bl[ml[:, None] + ml[None, :]]  # (4, 4, F, K, K)
+            gram = gamma.conj()[:, :, :, None, None] * np.transpose(prod, (2, 0, 3, 1, 4)) * gamma[:, None, None, :, :]
+            normal = gram.real.reshape(F, 4 * K, 4 * K)
+            zr = spectrum.conj()[:, None, :] * r
+            t = zr @ np.concatenate([np.swapaxes(b, 1, 2), np.swapaxes(b * l, 1, 2)], axis=2)  # (F, N, 2K)
+            q00 = np.einsum("fkn,fnk->fk", a, t[..., :K])
+            q01 = np.einsum("fkn,fnk->fk", a, t[..., K:])
+            q10 = np.einsum("fkn,fnk->fk", a * p, t[..., :K])
+            grad = np.real(gamma.conj() * np.stack([q00, q00, q01, q10], 1)).reshape(F, 4 * K)
+            damped = normal + lam[:, None, None] * (np.diagonal(normal, axis1=1, axis2=2)[:, :, None] * eye)
+            step = np.linalg.solve(damped, grad[..., None])[..., 0].reshape(F, 4, K)
+            amp_new = amp + step[:, 0] + 1j * step[:, 1]
+            nu_new, u_new = _wrap(nu + step[:, 2], u + step[:, 3])
+            r_new = residual(nu_new, u_new, amp_new)
+            cost_new = np.sum(np.abs(r_new) ** 2, axis=(1, 2))
+            ok = cost_new < cost
+            nu, u = np.where(ok[:, None], nu_new, nu), np.where(ok[:, None], u_new, u)
+            amp = np.where(ok[:, None], amp_new, amp)
+            r = np.where(ok[:, None, None], r_new, r)
+            cost = np.where(ok, cost_new, cost)
+            lam = np.where(ok, lam / 10, lam * 10)
+        return nu, u, amp, r
+
     def gram(self, nu, u):
         """Atom Gram matrix h_i^H h_j for K atoms per frame, (F, K, K)."""
         dn = nu[:, :, None] - nu[:, None, :]
@@ -153,8 +204,8 @@ def estimate(
     method: EstimatorName = "nomp",
     grid: tuple[int, int] | None = None,
     newton_steps: int = 3,
-    cyclic_rounds: int = 1,
-    final_rounds: int = 4,
+    cyclic_rounds: int = 0,
+    joint_iterations: int = 3,
     workers: int | None = None,
 ) -> Estimates:
     """Estimate K delays, DOAs and amplitudes per frame by successive cancellation.
@@ -178,8 +229,9 @@ def estimate(
         Newton iterations per refinement (``nomp``).
     cyclic_rounds : int
         Passes over all detected targets after each new detection (``nomp``).
-    final_rounds : int
-        Extra passes once all K targets are detected (``nomp``).
+    joint_iterations : int
+        Levenberg-Marquardt iterations on all targets jointly once all K are detected
+        (``nomp``); 0 keeps the cyclic estimates with a joint least-squares amplitude fit.
     workers : int, optional
         Passed to :func:`scipy.fft.fft2`.
 
@@ -235,18 +287,19 @@ def estimate(
         amp[:, k] = model.matched(z, nu[:, k], u[:, k]) / model.norm
         z = z - amp[:, k, None, None] * model.atom_z(nu[:, k], u[:, k])
         if refine:
-            for _ in range(cyclic_rounds if k < K - 1 else cyclic_rounds + final_rounds):
+            for _ in range(cyclic_rounds):
                 for j in range(k + 1):
                     z = refine_one(j)
 
     if refine and K > 0:
-        # Joint least squares of all amplitudes given the refined (nu, u).
+        # Joint least squares of all amplitudes given the refined (nu, u), then all at once.
         a, b = model.phases(nu, u)
         rhs = np.einsum("fkn,fnl,fkl->fk", a, z_full, b)
         amp = np.linalg.solve(model.gram(nu, u), rhs[..., None])[..., 0]
-
-    # Residual power in the observation domain: r = y - sum_k a_k h_k.
-    r = y - np.einsum("fk,fknl->fnl", amp, model.atoms(nu, u, spectrum))
+        nu, u, amp, r = model.joint_refine(y, spectrum, nu, u, amp, iterations=joint_iterations)
+    else:
+        # Residual in the observation domain: r = y - sum_k a_k h_k.
+        r = y - np.einsum("fk,fknl->fnl", amp, model.atoms(nu, u, spectrum))
     dof = max(N * L - 2 * K, 1)
     noise_var = np.sum(np.abs(r) ** 2, axis=(1, 2)) / dof
 
