@@ -83,3 +83,41 @@ def paper_fig3(path: Path, table: pd.DataFrame, title: str, caption: str):
     fig.text(0.5, -0.01, caption, ha="center", va="top", fontsize=8, wrap=True)
     fig.savefig(path, dpi=110, bbox_inches="tight")
     plt.close(fig)
+
+
+_METHOD_COLORS = {"mono": "tab:blue", "bi": "tab:orange", "coop": "tab:green"}
+
+
+def error_over_time(path: Path, series: pd.DataFrame, title: str):
+    """RMSE per time bin, one line per method (``series`` from :func:`harness.io.results.timeseries`)."""
+    plt = _pyplot()
+    fig, ax = plt.subplots(figsize=(9, 4), constrained_layout=True)
+    for method, g in series.groupby("method", sort=False):
+        ax.plot(g["bin_start_s"], g["rmse_m"], label=method, color=_METHOD_COLORS.get(method))
+    ax.set_yscale("log")
+    ax.set_xlabel("simulation time [s]")
+    ax.set_ylabel("location RMSE per time bin [m]")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend()
+    ax.set_title(title)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def error_cdf(path: Path, errors: dict[str, np.ndarray], title: str):
+    """Empirical CDF of the location error per method (log x axis)."""
+    plt = _pyplot()
+    fig, ax = plt.subplots(figsize=(6.5, 4.5), constrained_layout=True)
+    for method, e in errors.items():
+        e = np.sort(e[np.isfinite(e)])
+        if e.size:
+            ax.plot(np.maximum(e, 1e-6), np.arange(1, e.size + 1) / e.size, label=f"{method} (n={e.size})",
+                    color=_METHOD_COLORS.get(method))
+    ax.set_xscale("log")
+    ax.set_xlabel("location error [m]")
+    ax.set_ylabel("fraction of targets")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend()
+    ax.set_title(title)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

@@ -5,6 +5,8 @@ import pytest
 from scipy.optimize import minimize
 
 from harness.localize import bounds
+from harness.paper import PaperSetup
+from harness.radar.signal import observe
 from harness.localize.bounds import SPEED_OF_LIGHT_M_S as C0
 
 BW_HZ = 150e6
@@ -17,18 +19,11 @@ def _code(seed=0, length=L):
     return 2.0 * np.random.default_rng(seed).integers(0, 2, size=length) - 1.0
 
 
-# ---- private model helpers (independent of bounds.py; replace by harness.radar.signal /
-# harness.localize.geometry once they are on main)
 def _mean(delay_s, doa_rad, amp, code, num_antennas=N):
-    """Noise-free y (N, L) of one frame, CONVENTIONS.md signal model."""
-    s = np.fft.fft(code) / np.sqrt(code.size)
-    p = np.arange(num_antennas)[:, None]
-    l = np.arange(code.size)[None, :]
-    df = BW_HZ / code.size
-    y = np.zeros((num_antennas, code.size), complex)
-    for tau, th, a in zip(np.atleast_1d(delay_s), np.atleast_1d(doa_rad), np.atleast_1d(amp)):
-        y += a * np.exp(-1j * np.pi * p * np.sin(th)) * np.exp(-2j * np.pi * l * tau * df) * s
-    return y
+    """Noise-free y (N, L) of one frame from the simulator itself (harness.radar.signal)."""
+    row = lambda x: np.atleast_1d(np.asarray(x))[None]  # noqa: E731
+    return observe(row(delay_s), row(doa_rad), row(amp).astype(complex), code, bandwidth_hz=BW_HZ,
+                   num_antennas=num_antennas, noise_var=0.0, rng=np.random.default_rng(0))[0]
 
 
 def _noise(rng, shape, noise_var):
@@ -246,10 +241,10 @@ def test_location_jacobians_match_finite_differences():
 
 def _paper_args(snr_r_db=(0.0, 20.0)):
     f = len(snr_r_db)
-    ratios = bounds.PAPER_AMPLITUDE_RATIOS
+    ratios = np.asarray(PaperSetup().amplitude_ratios)
     amp_m = np.sqrt(10 ** (np.asarray(snr_r_db) / 10))[:, None] * ratios
     amp_b = np.broadcast_to(np.sqrt(1e3) * ratios * np.exp(0.5j), (f, 4))
-    return (np.broadcast_to(bounds.PAPER_TARGETS_XY, (f, 4, 2)), np.zeros(2),
+    return (np.broadcast_to(PaperSetup().targets, (f, 4, 2)), np.zeros(2),
             np.array([30.0, 0.0]), 0.0, amp_m, amp_b, _code(0), _code(1))
 
 
@@ -345,7 +340,9 @@ def test_bad_inputs_raise_with_value():
 
 
 def test_paper_setup_crb_table():
-    table = bounds.paper_setup_crb((0.0, 10.0))
+    args = _paper_args((0.0, 10.0))
+    kw = dict(bandwidth_hz=BW_HZ, num_antennas=N, noise_var_mono=1.0, noise_var_bi=1.0)
+    table = {s: bounds.crb_trace(bounds.location_crb(*args, system=s, **kw)) for s in ("mono", "bi", "joint")}
     assert table["mono"].shape == table["bi"].shape == table["joint"].shape == (2, 4)
     # All mono-static amplitudes scale together, so its bound scales as 1 / SNR_r exactly;
     # the bi-static one does not depend on SNR_r.

@@ -91,7 +91,6 @@ __all__ = [
     "location_fim",
     "location_crb",
     "crb_trace",
-    "paper_setup_crb",
 ]
 
 
@@ -566,45 +565,3 @@ def crb_trace(crb) -> np.ndarray:
     if crb.ndim < 2 or crb.shape[-2:] != (2, 2):
         raise ValueError(f"crb must have shape (..., 2, 2), got {crb.shape}")
     return np.trace(crb, axis1=-2, axis2=-1)
-
-
-# --------------------------------------------------------------------------- paper setup
-PAPER_TARGETS_XY = np.array([[15.81, 11.87], [35.92, 5.86], [21.7, -18.48], [33.8, -25.3]])
-PAPER_AMPLITUDE_RATIOS = np.array([1.0, 0.8, 0.6, 0.4])
-
-
-def paper_setup_crb(snr_r_db=(0.0, 10.0, 20.0, 30.0), snr_c_db: float = 30.0, *,
-                    code_mono=None, code_bi=None, seed: int = 0):
-    """Per-target location CRB traces at the paper's Section IV setup.
-
-    Radar (0, 0) broadside +x, cooperator (30, 0), 150 MHz, L = 50, N = 10, the four
-    targets with amplitude ratios 1 : 0.8 : 0.6 : 0.4 (real, in phase) in both systems,
-    sigma^2 = 1 in both. Unless given, the codes are
-    ``2 * np.random.default_rng(seed).integers(0, 2, size=(2, 50)) - 1`` (row 0 mono,
-    row 1 bi-static).
-
-    Returns
-    -------
-    dict
-        ``snr_r_db`` (S,), and ``mono``, ``bi``, ``joint`` each (S, 4): trace of the
-        per-target location CRB in m^2.
-    """
-    length = 50
-    if code_mono is None or code_bi is None:
-        codes = 2.0 * np.random.default_rng(seed).integers(0, 2, size=(2, length)) - 1.0
-        code_mono = codes[0] if code_mono is None else code_mono
-        code_bi = codes[1] if code_bi is None else code_bi
-    snr_r_db = np.atleast_1d(np.asarray(snr_r_db, dtype=float))
-    f = snr_r_db.size
-    amp_mono = np.sqrt(10 ** (snr_r_db / 10))[:, None] * PAPER_AMPLITUDE_RATIOS
-    amp_bi = np.broadcast_to(np.sqrt(10 ** (snr_c_db / 10)) * PAPER_AMPLITUDE_RATIOS, (f, 4))
-    targets = np.broadcast_to(PAPER_TARGETS_XY, (f, 4, 2))
-    out = {"snr_r_db": snr_r_db}
-    for system in ("mono", "bi", "joint"):
-        crb = location_crb(
-            targets, np.zeros(2), np.array([30.0, 0.0]), 0.0, amp_mono, amp_bi,
-            code_mono, code_bi, bandwidth_hz=150e6, num_antennas=10,
-            noise_var_mono=1.0, noise_var_bi=1.0, system=system,
-        )
-        out[system] = crb_trace(crb)
-    return out

@@ -1,0 +1,139 @@
+"""Run outputs: streamed per-target CSV with one fixed schema, summaries, manifest.
+
+``targets.csv`` is written chunk by chunk while the simulation runs (memory does not grow
+with the scenario's length) under a temporary name, and renamed only when the run is
+complete. Summaries are computed from the file itself, so they describe exactly what was
+written.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import os
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from harness.io.atomic import atomic_path
+from harness.metrics import summary_stats
+
+__all__ = [
+    "TARGET_COLUMNS", "FRAME_COLUMNS", "CsvStream", "summarize", "timeseries", "write_json",
+]
+
+#: One row per (frame, ego, target, method); world frame, metres, dB.
+TARGET_COLUMNS = (
+    "time_s", "ego_id", "coop_id", "target_id", "method",
+    "ego_x_m", "ego_y_m", "coop_x_m", "coop_y_m", "true_x_m", "true_y_m", "est_x_m", "est_y_m",
+    "err_m", "range_m", "snr_mono_db", "snr_bi_db",
+)
+#: One row per (frame, ego): what the frame held, including frames with nothing to localize.
+FRAME_COLUMNS = ("time_s", "ego_id", "coop_id", "status", "num_targets", "num_mono", "num_bi")
+
+
+class CsvStream:
+    """Append-only CSV with a fixed header, renamed into place on :meth:`close`.
+
+    Use as a context manager; on an exception the partial file is removed.
+
+    Parameters
+    ----------
+    path : Path
+        Final file name.
+    columns : sequence of str
+        The header; every :meth:`write` must give exactly these columns.
+    """
+
+    def __init__(self, path: str | os.PathLike, columns):
+        self.path = Path(path)
+        self.columns = tuple(columns)
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        self.tmp = self.path.with_name(f".{self.path.name}.partial")
+        self._fh = open(self.tmp, "w", newline="")
+        self._writer = csv.writer(self._fh)
+        self._writer.writerow(self.columns)
+        self.rows = 0
+
+    def write(self, chunk: dict) -> None:
+        """Write a chunk: a mapping of column -> 1-D array (or scalar), all of one length."""
+        if set(chunk) != set(self.columns):
+            missing = set(self.columns) - set(chunk)
+            extra = set(chunk) - set(self.columns)
+            raise ValueError(f"{self.path.name}: chunk columns differ: missing {sorted(missing)}, extra {sorted(extra)}")
+        n = max((np.size(v) for v in chunk.values() if np.ndim(v) > 0), default=1)
+        cols = []
+        for c in self.columns:
+            v = np.asarray(chunk[c])
+            v = np.broadcast_to(v, (n,)) if v.ndim == 0 else v
+            if v.shape != (n,):
+                raise ValueError(f"{self.path.name}: column {c} has shape {v.shape}, expected ({n},)")
+            if v.dtype.kind == "f":
+                v = np.char.mod("%.6g", v)  # fixed formatting: byte-identical files for equal runs
+                v = np.where(v == "nan", "", v)
+            cols.append(v.astype(str))
+        self._writer.writerows(zip(*cols))
+        self.rows += n
+
+    def close(self) -> None:
+        self._fh.close()
+        os.replace(self.tmp, self.path)
+
+    def abort(self) -> None:
+        self._fh.close()
+        try:
+            os.unlink(self.tmp)
+        except FileNotFoundError:
+            pass
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, exc_type, exc, tb):
+        if exc_type is None:
+            self.close()
+        else:
+            self.abort()
+        return False
+
+
+def summarize(targets_csv: str | os.PathLike, methods=None) -> pd.DataFrame:
+    """Per-method error statistics of a ``targets.csv``.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``method, frames, targets, rmse_m, median_m, p90_m, p95_m, gain_vs_mono``;
+        ``frames`` counts distinct (time, ego) pairs with at least one estimate of that
+        method; ``gain_vs_mono`` is RMSE(mono) / RMSE(method) (> 1: better than mono).
+    """
+    t = pd.read_csv(targets_csv, usecols=["time_s", "ego_id", "method", "err_m"], dtype={"ego_id": str})
+    rows = []
+    for method in methods or list(dict.fromkeys(t["method"])):
+        g = t[t["method"] == method]
+        frames = len(g[["time_s", "ego_id"]].drop_duplicates()) if len(g) else 0
+        rows.append({"method": method, "frames": frames, "targets": int(g["err_m"].notna().sum()),
+                     **summary_stats(g["err_m"].to_numpy())})
+    out = pd.DataFrame(rows, columns=["method", "frames", "targets", "rmse_m", "median_m", "p90_m", "p95_m"])
+    mono = out.loc[out["method"] == "mono", "rmse_m"]
+    out["gain_vs_mono"] = (mono.iloc[0] / out["rmse_m"]) if len(mono) else np.nan
+    return out
+
+
+def timeseries(targets_csv: str | os.PathLike, *, bin_s: float) -> pd.DataFrame:
+    """RMSE and target count per time bin and method: ``bin_start_s, method, rmse_m, targets``."""
+    if not bin_s > 0:
+        raise ValueError(f"bin_s must be positive, got {bin_s}")
+    t = pd.read_csv(targets_csv, usecols=["time_s", "method", "err_m"])
+    t = t[t["err_m"].notna()]
+    t["bin_start_s"] = np.floor(t["time_s"] / bin_s) * bin_s
+    g = t.groupby(["bin_start_s", "method"], sort=True)["err_m"]
+    out = pd.DataFrame({"rmse_m": g.apply(lambda e: float(np.sqrt(np.mean(e**2)))), "targets": g.size()})
+    return out.reset_index()
+
+
+def write_json(path: str | os.PathLike, data) -> None:
+    """Atomically write indented JSON (sorted keys: stable bytes for equal content)."""
+    with atomic_path(path) as tmp:
+        tmp.write_text(json.dumps(data, indent=2, sort_keys=True, default=str) + "\n")
