@@ -110,13 +110,12 @@ class SimulationConfig:
 
 @dataclass(frozen=True)
 class RadarConfig:
-    """PMCW radar of every vehicle (paper's defaults); the grid is the localizer's FFT grid."""
+    """PMCW radar of every vehicle (paper's defaults)."""
 
     bandwidth_hz: float = _f(150e6, "chip rate = bandwidth (paper: 150 MHz)", unit="Hz", gt=0)
     code_length: int = _f(50, "code length L (paper: 50); unambiguous delay L / bandwidth",
                           ge=2)
     num_antennas: int = _f(10, "receive ULA elements N (paper: 10)", ge=1)
-    grid: tuple[int, int] = _f((256, 256), "FFT search grid (M_tau, M_theta)", ge=1)
     fov_deg: float = _f(120.0, "full field of view, centred on the heading", unit="deg",
                         gt=0, le=180)
     max_range_m: float = _f(50.0, "targets farther than this from the ego's radar are ignored",
@@ -155,11 +154,19 @@ class PairingConfig:
 
 @dataclass(frozen=True)
 class LocalizerConfig:
-    """Localizer methods by registry name."""
+    """Localizer methods by name; the fields of :class:`harness.localize.pipeline.LocalizerOptions`
+    (``LocalizerOptions(**dataclasses.asdict(scenario.localizer))``). The paper's method is
+    ``{estimator: fft, grid: [256, 256], association: exhaustive, fusion: amplitude}``."""
 
-    estimator: str = _f("fft", "delay/DOA estimator name", method=True)
-    association: str = _f("greedy", "mono/bi association name", method=True)
-    fusion: str = _f("amplitude", "fusion name (amplitude = paper eq. 29)", method=True)
+    estimator: str = _f("nomp", "delay/DOA estimator: fft (paper) or nomp (off-grid refined)",
+                        method=True)
+    grid: tuple[int, int] | None = _f(None, "FFT search grid (M_tau, M_theta), at least "
+                                            "(code_length, num_antennas); null = the "
+                                            "estimator's default", ge=1)
+    association: str = _f("hungarian", "mono/bi association: exhaustive, greedy, hungarian",
+                          method=True)
+    fusion: str = _f("covariance", "fusion: amplitude (paper eq. 29), covariance, wls",
+                     method=True)
 
 
 _SECTIONS = {
@@ -382,6 +389,11 @@ def _check_cross(sc: Scenario) -> None:
         raise _Invalid("demand.begin_s", f"must be < end_s = {end:g}, got {d.begin_s:g}")
     if d.kind == "routes" and not d.route_files:
         raise _Invalid("demand.route_files", "kind 'routes' needs at least one route file")
+    grid = sc.localizer.grid
+    if grid is not None and (grid[0] < sc.radar.code_length or grid[1] < sc.radar.num_antennas):
+        raise _Invalid("localizer.grid", f"must be at least (code_length, num_antennas) = "
+                                         f"({sc.radar.code_length}, {sc.radar.num_antennas}), "
+                                         f"got {list(grid)}")
     if not sc.network.file:
         raise _Invalid("network.file", "required: name the SUMO network")
 

@@ -42,16 +42,16 @@ from typing import Literal
 import numpy as np
 
 from harness.config import LinkBudgetConfig, PairingConfig, RadarConfig
+from harness.localize.geometry import world_to_radar
+from harness.radar.waveform import SPEED_OF_LIGHT_M_S
 from harness.registry import Registry
 from harness.sim.sumo import Snapshot
 
 __all__ = [
-    "SPEED_OF_LIGHT_M_S",
     "PAIRING_POLICIES",
     "PairCandidates",
     "FrameBatch",
     "STATUS_VALUES",
-    "world_to_radar",
     "target_reference_xy",
     "make_frames",
     "concatenate_frames",
@@ -62,10 +62,6 @@ __all__ = [
 #: Longest vehicle a target's reference point may lie behind its front bumper (a
 #: truck/trailer is 16.25 m in SUMO's demos): neighbour lists are by front bumper.
 _MAX_VEHICLE_LENGTH_M = 25.0
-
-# Same constant as harness.radar.waveform (not imported to keep this branch independent of
-# the radar core until it is merged).
-SPEED_OF_LIGHT_M_S = 299_792_458.0
 
 STATUS_VALUES = ("ok", "no_coop", "no_targets", "no_coop_no_targets")
 
@@ -102,28 +98,6 @@ def pair_ahead(c: PairCandidates, *, comm_range_m: float) -> np.ndarray:
     """The nearest neighbour in front of the ego's radar (x > 0) within `comm_range_m`."""
     ok = (c.distance_m <= comm_range_m) & (c.rel_xy_m[:, 0] > 0)
     return np.where(ok, c.distance_m, np.inf)
-
-
-def world_to_radar(points_xy: np.ndarray, radar_xy: np.ndarray, broadside_rad: np.ndarray) -> np.ndarray:
-    """World points -> radar frame (origin at the array, x along broadside, y to the left).
-
-    Parameters
-    ----------
-    points_xy : (..., 2) ndarray
-        World positions, metres.
-    radar_xy : (..., 2) ndarray
-        Array positions, broadcast against `points_xy`, metres.
-    broadside_rad : (...) ndarray
-        Broadside direction (math convention), broadcast against ``points_xy[..., 0]``.
-
-    Returns
-    -------
-    (..., 2) ndarray
-        Positions in the radar frame, metres.
-    """
-    d = np.asarray(points_xy, dtype=float) - np.asarray(radar_xy, dtype=float)
-    c, s = np.cos(broadside_rad), np.sin(broadside_rad)
-    return np.stack([c * d[..., 0] + s * d[..., 1], -s * d[..., 0] + c * d[..., 1]], axis=-1)
 
 
 def target_reference_xy(front_xy_m: np.ndarray, heading_rad: np.ndarray, length_m: np.ndarray,
@@ -351,7 +325,8 @@ def make_frames(snapshot: Snapshot, *, radar: RadarConfig, link: LinkBudgetConfi
     broadside = snap.heading_rad[ego]             # (F,)
 
     # Pairing on the neighbours' transmitter positions (front bumpers).
-    tx_rel = world_to_radar(snap.xy_m[pair_v], radar_xy[pair_f], broadside[pair_f])
+    # geometry.world_to_radar maps (..., K, 2) points per radar: pairs are K = 1 groups.
+    tx_rel = world_to_radar(snap.xy_m[pair_v, None], radar_xy[pair_f], broadside[pair_f])[:, 0]
     cand = PairCandidates(
         rel_xy_m=tx_rel,
         distance_m=np.hypot(tx_rel[:, 0], tx_rel[:, 1]),
@@ -370,7 +345,7 @@ def make_frames(snapshot: Snapshot, *, radar: RadarConfig, link: LinkBudgetConfi
     # Targets: reference points inside range and field of view, not the cooperator.
     ref_xy = target_reference_xy(snap.xy_m, snap.heading_rad, snap.length_m,
                                  point=radar.target_point)
-    t_rel = world_to_radar(ref_xy[pair_v], radar_xy[pair_f], broadside[pair_f])
+    t_rel = world_to_radar(ref_xy[pair_v, None], radar_xy[pair_f], broadside[pair_f])[:, 0]
     r1 = np.hypot(t_rel[:, 0], t_rel[:, 1])
     theta = np.arctan2(t_rel[:, 1], t_rel[:, 0])
     half_fov = np.radians(radar.fov_deg) / 2

@@ -54,7 +54,7 @@ def test_to_dict_and_hash(tmp_path):
     a = load_scenario(write(tmp_path, f"network: {GRID}\n"))
     b = load_scenario(write(tmp_path, f"network: {GRID}\nradar: {{fov_deg: 120}}\n", "y.yaml"))
     d = a.to_dict()
-    assert d["radar"]["grid"] == [256, 256] and d["pairing"]["max_egos"] is None
+    assert d["localizer"]["grid"] is None and d["pairing"]["max_egos"] is None
     assert len(a.scenario_hash()) == 64
     # Same resolved content (explicit default), different name -> different hash;
     # same name -> same hash.
@@ -67,11 +67,11 @@ def test_to_dict_and_hash(tmp_path):
 
 def test_overrides(tmp_path):
     p = write(tmp_path, f"network: {GRID}\n")
-    sc = load_scenario(p, ["radar.fov_deg=90", "pairing.max_egos=5", "radar.grid=[64, 32]",
+    sc = load_scenario(p, ["radar.fov_deg=90", "pairing.max_egos=5", "localizer.grid=[64, 32]",
                            "demand.end_s=null", "network=sumo:game/bs3d/bs.net.xml"])
     assert sc.radar.fov_deg == 90.0 and isinstance(sc.radar.fov_deg, float)
     assert sc.pairing.max_egos == 5
-    assert sc.radar.grid == (64, 32)
+    assert sc.localizer.grid == (64, 32)
     assert sc.network.file == "sumo:game/bs3d/bs.net.xml"
     expect_error(p, "radar.fov: override 'radar.fov=3' names no field", overrides=["radar.fov=3"])
     expect_error(p, "radar.fov_deg: must be in (0, 180], got 200.0 (from override "
@@ -86,8 +86,13 @@ def test_overrides(tmp_path):
     ("radar:\n  code_length: 50.5\n", "radar.code_length: expected an integer, got float 50.5"),
     ("radar:\n  num_antennas: true\n", "radar.num_antennas: expected an integer, got bool True"),
     ("radar:\n  bandwidth_hz: fast\n", "radar.bandwidth_hz: expected a number, got str 'fast'"),
-    ("radar:\n  grid: [64]\n", "radar.grid: expected a list of 2 items, got 1"),
-    ("radar:\n  grid: [64, 0]\n", "radar.grid[1]: must be >= 1, got 0"),
+    ("localizer:\n  grid: [64]\n", "localizer.grid: expected a list of 2 items, got 1"),
+    ("localizer:\n  grid: [64, 0]\n", "localizer.grid[1]: must be >= 1, got 0"),
+    ("localizer:\n  grid: [32, 32]\n",
+     "localizer.grid: must be at least (code_length, num_antennas) = (50, 10), got [32, 32]"),
+    ("localizer:\n  fusion: average\n",
+     "localizer.fusion: unknown name 'average'; known: amplitude, covariance, wls"),
+    ("localizer:\n  estimator: music\n", "localizer.estimator: unknown name 'music'; known: fft, nomp"),
     ("radar:\n  target_point: middle\n", "radar.target_point: must be one of center, rear, front"),
     ("radar: 3\n", "radar: expected a mapping, got int 3"),
     ("simulation:\n  duration_s: -5\n", "simulation.duration_s: must be > 0, got -5.0"),
@@ -128,13 +133,26 @@ def test_not_a_mapping_and_unreadable(tmp_path):
         load_scenario(missing)
 
 
+def test_localizer_section_builds_pipeline_options(tmp_path):
+    import dataclasses
+
+    from harness.localize.pipeline import LocalizerOptions
+
+    sc = load_scenario(write(tmp_path, f"network: {GRID}\n"))
+    assert LocalizerOptions(**dataclasses.asdict(sc.localizer)) == LocalizerOptions()
+    paper = load_scenario(write(tmp_path, f"network: {GRID}\nlocalizer: {{estimator: fft, grid: [256, 256], "
+                                          "association: exhaustive, fusion: amplitude}\n", "p.yaml"))
+    from harness.localize.pipeline import PAPER_OPTIONS
+    assert LocalizerOptions(**dataclasses.asdict(paper.localizer)) == PAPER_OPTIONS
+
+
 def test_custom_registries(tmp_path):
     est = Registry("estimator")
     est.register("fft")(lambda: None)
     p = write(tmp_path, f"network: {GRID}\nlocalizer: {{estimator: nomp}}\n")
     expect_error(p, "localizer.estimator: unknown estimator 'nomp'; known: fft",
                  registries={"localizer.estimator": est})
-    sc = load_scenario(p, registries={"localizer.estimator": {"nomp", "fft"}})
+    sc = load_scenario(p, registries={"localizer.estimator": {"nomp", "mine"}})
     assert sc.localizer.estimator == "nomp"
 
 

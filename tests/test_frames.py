@@ -5,15 +5,15 @@ import pytest
 
 from harness.config import LinkBudgetConfig, PairingConfig, RadarConfig
 from harness.frames import (
-    SPEED_OF_LIGHT_M_S,
     STATUS_VALUES,
     choose_egos,
     concatenate_frames,
     make_frames,
     required_context_range_m,
     target_reference_xy,
-    world_to_radar,
 )
+from harness.localize.geometry import world_to_radar
+from harness.radar.waveform import SPEED_OF_LIGHT_M_S, Waveform
 from harness.registry import Registry
 from harness.sim.sumo import Snapshot, _heading_rad
 
@@ -49,9 +49,19 @@ def test_world_to_radar_rotation_and_translation():
     # Facing north: ahead is +y world, left is -x world.
     want = np.array([[10.0, 0.0], [0.0, 5.0], [0.0, -5.0], [-10.0, 0.0]])
     np.testing.assert_allclose(world_to_radar(pts, radar, north), want, atol=1e-12)
-    # Broadcasting over frames: (F, K, 2) points, (F, 1, 2) radars, (F, 1) broadsides.
-    f = world_to_radar(np.stack([pts, pts]), np.array([[radar], [radar]]), np.array([[north], [0.0]]))
+    # Over frames: (F, K, 2) points, (F, 2) radars, (F,) broadsides.
+    f = world_to_radar(np.stack([pts, pts]), np.array([radar, radar]), np.array([north, 0.0]))
     np.testing.assert_allclose(f[1], pts - radar, atol=1e-12)
+    # The frames put the same numbers into target_radar_xy_m (ego 'a' faces north).
+    # Cooperator 'f' far behind; with a 180 deg field of view 'b', 'c', 'd' are targets and
+    # 'e' (behind) is not.
+    snap = scene(np.vstack([pts - radar, [[0.0, -90.0]]]), heading=north, length_m=0.0)
+    fb = frames_of("a", snap, radar=RadarConfig(target_point="front", fov_deg=180.0),
+                   pairing=PairingConfig(comm_range_m=200.0, policy="nearest"))
+    got = {t: xy for t, xy in zip(fb.target_id[0], fb.target_radar_xy_m[0]) if t}
+    assert fb.coop_id.tolist() == ["c"] and sorted(got) == ["b", "d"]  # 5 m tie: first id
+    np.testing.assert_allclose(got["b"], want[0], atol=1e-12)
+    np.testing.assert_allclose(got["d"], want[2], atol=1e-12)
 
 
 def test_target_reference_points():
@@ -172,7 +182,8 @@ def test_phases_random_magnitudes_fixed_and_seeded():
 
 def test_unambiguous_delay_per_system():
     radar = RadarConfig(target_point="front", max_range_m=60.0)
-    max_delay = radar.code_length / radar.bandwidth_hz            # 333 ns: 50 m mono-static
+    max_delay = Waveform(bandwidth_hz=radar.bandwidth_hz, code_length=radar.code_length).max_delay_s
+    assert max_delay == pytest.approx(radar.code_length / radar.bandwidth_hz)  # 333 ns: 50 m
     # Cooperator 'b' at (45, 3) near target 'c' at (55, 0): mono delay 367 ns > 333 ns,
     # bi-static excess path 55 + 10.4 - 45.1 = 20.3 m (68 ns) is in view.
     snap = scene([[45.0, 3.0], [55.0, 0.0]], length_m=0.0)
