@@ -214,6 +214,14 @@ class FrameBatch:
         ks = np.unique(self.num_targets)
         return {int(k): np.flatnonzero(self.num_targets == k) for k in ks}
 
+    def groups_by_counts(self) -> dict[tuple[int, int], np.ndarray]:
+        """Frame indices grouped by the visible target counts ``(Kr, Kc)`` of the mono- and
+        bi-static systems (what :func:`harness.localize.pipeline.localize` batches on)."""
+        kr = self.visible_mono.sum(axis=1)
+        kc = self.visible_bi.sum(axis=1)
+        keys = sorted(set(zip(kr.tolist(), kc.tolist())))
+        return {k: np.flatnonzero((kr == k[0]) & (kc == k[1])) for k in keys}
+
     def select(self, index: np.ndarray) -> FrameBatch:
         """Frames `index` (int or bool array along F), K trimmed to their maximum."""
         idx = np.arange(self.num_frames)[index]

@@ -221,6 +221,9 @@ def test_batch_over_all_egos_and_padding():
     assert (fb.amp_mono[pad] == 0).all() and not fb.visible_mono[pad].any()
     groups = fb.groups_by_k()
     assert sum(len(v) for v in groups.values()) == f
+    for (kr, kc), idx in fb.groups_by_counts().items():
+        assert (fb.visible_mono[idx].sum(1) == kr).all() and (fb.visible_bi[idx].sum(1) == kc).all()
+    assert sum(len(v) for v in fb.groups_by_counts().values()) == f
     both = concatenate_frames([fb, fb.select(fb.num_targets == 0)])
     assert both.num_frames == f + int((fb.num_targets == 0).sum())
     assert both.max_targets == k
