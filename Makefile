@@ -12,7 +12,7 @@ $(BIN)/harness: pyproject.toml
 	@touch $@
 
 run: $(BIN)/harness
-	$(BIN)/harness paper
+	$(BIN)/harness run
 
 paper: $(BIN)/harness
 	$(BIN)/harness paper

@@ -1,4 +1,4 @@
-"""Command line: ``harness paper | localize`` (``main(argv=None)``, registered as ``harness``)."""
+"""Command line: ``harness run | paper | localize`` (``main(argv=None)``, registered as ``harness``)."""
 
 from __future__ import annotations
 
@@ -16,6 +16,32 @@ def _grid(parser: argparse.ArgumentParser) -> None:
         "--grid", nargs=2, type=int, metavar=("M_TAU", "M_THETA"), default=None,
         help="FFT grid sizes over delay and angle (default: the estimator's own)",
     )
+
+
+def default_scenario() -> Path:
+    """``scenarios/default.yaml`` of the source tree this package runs from, else of the cwd."""
+    here = Path(__file__).resolve().parent.parent / "scenarios" / "default.yaml"
+    return here if here.is_file() else Path("scenarios") / "default.yaml"
+
+
+def _cmd_run(args: argparse.Namespace) -> int:
+    from harness.config import load_scenario
+    from harness.run import run_scenario
+
+    path = Path(args.scenario) if args.scenario else default_scenario()
+    overrides = list(args.set or [])
+    if args.seed is not None:
+        overrides.append(f"simulation.seed={args.seed}")
+    scenario = load_scenario(path, overrides)  # every check happens before anything is written
+    out = Path(args.out) if args.out else Path("results") / (scenario.name or path.stem)
+    result = run_scenario(scenario, out=out, progress=not args.quiet, time_bin_s=args.time_bin)
+    m = result.manifest
+    print(f"\n{scenario.name}: seed {m['seed']}, {m['counts']['frames']} frames "
+          f"({m['counts']['frames_no_targets']} without targets, {m['counts']['frames_no_coop']} without a "
+          f"cooperator), wall {m['wall_s']:.1f} s")
+    print(result.summary.to_string(index=False, float_format=lambda v: f"{v:.4g}"))
+    print(f"wrote {out}/ (targets.csv, frames.csv, summary.csv, timeseries.csv, plots, manifest.json, sumo/)")
+    return 0
 
 
 def _cmd_paper(args: argparse.Namespace) -> int:
@@ -47,6 +73,15 @@ def build_parser() -> argparse.ArgumentParser:
 
     parser = argparse.ArgumentParser(prog="harness", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
+
+    p = sub.add_parser("run", help="run a SUMO scenario end to end (default: scenarios/default.yaml)")
+    p.add_argument("scenario", nargs="?", default=None, metavar="SCENARIO.yaml")
+    p.add_argument("--out", default=None, help="run folder (default results/<scenario name>)")
+    p.add_argument("--seed", type=int, default=None, help="override simulation.seed")
+    p.add_argument("--set", action="append", metavar="KEY=VALUE", help="override a scenario field (repeatable)")
+    p.add_argument("--time-bin", type=float, default=10.0, help="timeseries.csv bin width in s (default 10)")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(func=_cmd_run)
 
     p = sub.add_parser("paper", help="reproduce the paper's Section IV (Fig. 2 and Fig. 3)")
     p.add_argument("--trials", type=int, default=200, help="independent trials per SNR point (default 200)")

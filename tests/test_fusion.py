@@ -2,6 +2,7 @@
 
 import numpy as np
 
+from harness.localize.bounds import single_target_param_crb
 from harness.localize.estimate import Estimates
 from harness.localize.fuse import FusionInputs, fuse
 from harness.localize.geometry import bistatic_location, delay_bi_s, delay_mono_s, doa_rad, mono_location
@@ -16,10 +17,11 @@ def _inputs(rng, F=200, noise=True):
     code = random_code(rng, 50)
     tau_r, tau_c, th = delay_mono_s(t, radar), delay_bi_s(t, radar, coop), doa_rad(t, radar, b)
     amp = np.ones((F, 2), complex) * 10.0  # SNR 20 dB with noise_var 1
-    # perturb by the per-parameter CRB scale so the estimates look like real ones
-    s_tau, s_th = (1e-10, 5e-3) if noise else (0.0, 0.0)
-    er = Estimates(tau_r + s_tau * rng.standard_normal(tau_r.shape), th + s_th * rng.standard_normal(th.shape), amp, np.ones(F))
-    ec = Estimates(tau_c + s_tau * rng.standard_normal(tau_c.shape), th + s_th * rng.standard_normal(th.shape), amp, np.ones(F))
+    # errors of an efficient estimator: Gaussian with the single-target CRB as variance
+    var_tau, var_th = single_target_param_crb(100.0, th, code, bandwidth_hz=150e6, num_antennas=10)
+    g = (lambda: rng.standard_normal(th.shape)) if noise else (lambda: 0.0)
+    er = Estimates(tau_r + np.sqrt(var_tau) * g(), th + np.sqrt(var_th) * g(), amp, np.ones(F))
+    ec = Estimates(tau_c + np.sqrt(var_tau) * g(), th + np.sqrt(var_th) * g(), amp, np.ones(F))
     inp = FusionInputs(
         xy_mono=mono_location(er.delay_s, er.doa_rad, radar, b), xy_bi=bistatic_location(ec.delay_s, ec.doa_rad, radar, coop, b),
         mono=er, bi=ec, radar_xy=radar, coop_xy=coop, broadside_rad=b, code_mono=code, code_bi=code,
@@ -35,9 +37,20 @@ def test_noise_free_fixed_point(rng):
 
 
 def test_covariance_beats_amplitude(rng):
-    # Delay errors of 1e-10 s are 1.5 cm of range, angle errors 5 mrad are ~10 cm across
-    # range: the covariance rule trusts each system's range and beats eq. (29) clearly.
+    # At 20 dB the delay CRB is ~1 cm of range and the angle CRB ~10 cm across range: the
+    # covariance rule takes each system's range and beats eq. (29) by far more than 2x.
     inp, t = _inputs(rng)
     mse = {m: np.mean(np.sum((fuse(inp, method=m) - t) ** 2, -1)) for m in ("amplitude", "covariance", "wls")}
     assert mse["covariance"] < 0.5 * mse["amplitude"], mse
     assert mse["wls"] < 0.5 * mse["amplitude"], mse
+
+
+def test_gate_keeps_inconsistent_pairs_apart(rng):
+    # A bi-static estimate 5 m off (a wrong pairing) is not averaged in: the covariance
+    # rule returns the mono-static estimate, which has the smaller covariance here.
+    inp, t = _inputs(rng, F=3, noise=False)
+    bad = inp.xy_bi + np.array([5.0, 0.0])
+    import dataclasses
+
+    out = fuse(dataclasses.replace(inp, xy_bi=bad), method="covariance")
+    np.testing.assert_allclose(out, t, atol=1e-6)

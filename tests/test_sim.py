@@ -11,6 +11,7 @@ from harness.frames import choose_egos, make_frames, required_context_range_m
 from harness.sim.demand import derive_seeds, write_sumo_inputs
 from harness.sim.nets import REPO_ROOT, generate_nets, resolve_reference, sumo_binary
 from harness.sim.sumo import SumoSession, frame_snapshots
+from sumo_fcd import read_fcd
 
 pytestmark = pytest.mark.slow
 
@@ -66,15 +67,6 @@ def test_derive_seeds_stable_and_independent():
     assert not np.allclose(x, np.random.default_rng(a["noise"]).random(3))
     with pytest.raises(ValueError, match="got -1"):
         derive_seeds(-1)
-
-
-def read_fcd(path):
-    """time -> {id: (x, y, angle)} from a SUMO --fcd-output file."""
-    out = {}
-    for ts in ET.parse(path).getroot().iter("timestep"):
-        out[round(float(ts.get("time")), 6)] = {
-            v.get("id"): tuple(float(v.get(k)) for k in ("x", "y", "angle")) for v in ts.iter("vehicle")}
-    return out
 
 
 def test_session_matches_plain_sumo_fcd(tiny, tmp_path):

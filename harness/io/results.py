@@ -70,7 +70,9 @@ class CsvStream:
             if v.shape != (n,):
                 raise ValueError(f"{self.path.name}: column {c} has shape {v.shape}, expected ({n},)")
             if v.dtype.kind == "f":
-                v = np.char.mod("%.6g", v)  # fixed formatting: byte-identical files for equal runs
+                # fixed formatting (byte-identical files for equal runs); 9 digits keep positions
+                # to a micrometre on a kilometre-sized network
+                v = np.char.mod("%.9g", v)
                 v = np.where(v == "nan", "", v)
             cols.append(v.astype(str))
         self._writer.writerows(zip(*cols))
@@ -106,19 +108,24 @@ def summarize(targets_csv: str | os.PathLike, methods=None) -> pd.DataFrame:
     pandas.DataFrame
         Columns ``method, frames, targets, rmse_m, median_m, p90_m, p95_m, gain_vs_mono``;
         ``frames`` counts distinct (time, ego) pairs with at least one estimate of that
-        method; ``gain_vs_mono`` is RMSE(mono) / RMSE(method) (> 1: better than mono).
+        method; ``gain_vs_mono`` is RMSE(mono) / RMSE(method) over the targets both
+        localized (same time, ego and target), so > 1 means better than mono-static alone.
     """
-    t = pd.read_csv(targets_csv, usecols=["time_s", "ego_id", "method", "err_m"], dtype={"ego_id": str})
+    t = pd.read_csv(targets_csv, usecols=["time_s", "ego_id", "target_id", "method", "err_m"],
+                    dtype={"ego_id": str, "target_id": str})
+    key = ["time_s", "ego_id", "target_id"]
+    mono = t[t["method"] == "mono"][key + ["err_m"]]
     rows = []
     for method in methods or list(dict.fromkeys(t["method"])):
         g = t[t["method"] == method]
         frames = len(g[["time_s", "ego_id"]].drop_duplicates()) if len(g) else 0
+        both = g[key + ["err_m"]].merge(mono, on=key, suffixes=("", "_mono")).dropna()
+        gain = (np.sqrt(np.mean(both["err_m_mono"] ** 2)) / np.sqrt(np.mean(both["err_m"] ** 2))
+                if len(both) and np.any(both["err_m"] > 0) else np.nan)
         rows.append({"method": method, "frames": frames, "targets": int(g["err_m"].notna().sum()),
-                     **summary_stats(g["err_m"].to_numpy())})
-    out = pd.DataFrame(rows, columns=["method", "frames", "targets", "rmse_m", "median_m", "p90_m", "p95_m"])
-    mono = out.loc[out["method"] == "mono", "rmse_m"]
-    out["gain_vs_mono"] = (mono.iloc[0] / out["rmse_m"]) if len(mono) else np.nan
-    return out
+                     **summary_stats(g["err_m"].to_numpy()), "gain_vs_mono": gain})
+    return pd.DataFrame(rows, columns=["method", "frames", "targets", "rmse_m", "median_m", "p90_m", "p95_m",
+                                       "gain_vs_mono"])
 
 
 def timeseries(targets_csv: str | os.PathLike, *, bin_s: float) -> pd.DataFrame:

@@ -9,11 +9,15 @@ Each method maps the paired estimates of F frames to one location per pair:
   with the single-target CRB of (tau, theta) at the *estimated* SNR ``|a|^2 / sigma_hat^2``
   (:func:`harness.localize.bounds.single_target_param_crb`) and ``J`` the Jacobian of the
   location formula (eq. 23 or the ellipse) at the estimate; fused by inverse covariances,
-  ``x = (C_r^-1 + C_c^-1)^-1 (C_r^-1 x_r + C_c^-1 x_c)``.
+  ``x = (C_r^-1 + C_c^-1)^-1 (C_r^-1 x_r + C_c^-1 x_c)``. A pair whose difference is
+  implausible under ``C_r + C_c`` (chi-square above :data:`GATE_CHI2`) is not one target:
+  it keeps the single-system estimate with the smaller covariance instead of an average of
+  two different objects.
 - ``wls``: one location fitted to both delays and both angles,
   ``min_x sum_m (z_m - h_m(x))^2 / var_m`` over ``z = (tau_r, theta_r, tau_c, theta_c)``, by
   Gauss-Newton from the ``covariance`` result. It uses the exact forward model, so it stays
-  right where the location formulas are strongly non-linear (close to the baseline).
+  right where the location formulas are strongly non-linear (close to the baseline). Gated
+  like ``covariance``.
 """
 
 from __future__ import annotations
@@ -124,11 +128,33 @@ def _location_covariances(inp: FusionInputs):
     return out
 
 
-def _covariance(inp: FusionInputs) -> np.ndarray:
-    (c_r, _, _), (c_c, _, _) = _location_covariances(inp)
+#: Chi-square quantile (2 degrees of freedom, 99.9 %) beyond which a mono/bi pair is taken
+#: to be two different objects (a wrong association, an unresolved pair, an outlier).
+GATE_CHI2 = 13.8155
+
+
+def _covariance_fused(inp: FusionInputs):
+    """Inverse-covariance fusion, the pair's consistency, and the fallback for inconsistent pairs.
+
+    Returns the fused locations (F, P, 2), a mask (F, P) of pairs whose difference is
+    within :data:`GATE_CHI2` of its covariance ``C_r + C_c``, the single-system estimate
+    with the smaller covariance trace (F, P, 2), and the parameter variances
+    ``(var_tau_r, var_theta_r, var_tau_c, var_theta_c)``.
+    """
+    (c_r, vt_r, vth_r), (c_c, vt_c, vth_c) = _location_covariances(inp)
     i_r, i_c = _inv2(c_r), _inv2(c_c)
     rhs = np.einsum("fpij,fpj->fpi", i_r, inp.xy_mono) + np.einsum("fpij,fpj->fpi", i_c, inp.xy_bi)
-    return np.einsum("fpij,fpj->fpi", _inv2(i_r + i_c), rhs)
+    fused = np.einsum("fpij,fpj->fpi", _inv2(i_r + i_c), rhs)
+    d = inp.xy_mono - inp.xy_bi
+    chi2 = np.einsum("fpi,fpij,fpj->fp", d, _inv2(c_r + c_c), d)
+    better_mono = np.trace(c_r, axis1=-2, axis2=-1) <= np.trace(c_c, axis1=-2, axis2=-1)
+    single = np.where(better_mono[..., None], inp.xy_mono, inp.xy_bi)
+    return fused, chi2 <= GATE_CHI2, single, (vt_r, vth_r, vt_c, vth_c)
+
+
+def _covariance(inp: FusionInputs) -> np.ndarray:
+    fused, consistent, single, _ = _covariance_fused(inp)
+    return np.where(consistent[..., None], fused, single)
 
 
 def _wrap_angle(a):
@@ -136,10 +162,7 @@ def _wrap_angle(a):
 
 
 def _wls(inp: FusionInputs, *, iterations: int = 3) -> np.ndarray:
-    (c_r, vt_r, vth_r), (c_c, vt_c, vth_c) = _location_covariances(inp)
-    i_r, i_c = _inv2(c_r), _inv2(c_c)
-    rhs = np.einsum("fpij,fpj->fpi", i_r, inp.xy_mono) + np.einsum("fpij,fpj->fpi", i_c, inp.xy_bi)
-    x = np.einsum("fpij,fpj->fpi", _inv2(i_r + i_c), rhs)
+    x, consistent, single, (vt_r, vth_r, vt_c, vth_c) = _covariance_fused(inp)
     z = np.stack([inp.mono.delay_s, inp.mono.doa_rad, inp.bi.delay_s, inp.bi.doa_rad], -1)  # (F, P, 4)
     wgt = 1.0 / np.stack([vt_r, vth_r, vt_c, vth_c], -1)
     for _ in range(iterations):
@@ -159,7 +182,7 @@ def _wls(inp: FusionInputs, *, iterations: int = 3) -> np.ndarray:
         normal = np.einsum("fpmi,fpm,fpmj->fpij", jac, wgt, jac)
         grad = np.einsum("fpmi,fpm,fpm->fpi", jac, wgt, res)
         x = x + np.einsum("fpij,fpj->fpi", _inv2(normal), grad)
-    return x
+    return np.where(consistent[..., None], x, single)
 
 
 FUSIONS: dict[str, Callable[[FusionInputs], np.ndarray]] = {

@@ -33,7 +33,7 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["Snapshot", "SumoSession", "frame_snapshots"]
+__all__ = ["Snapshot", "SumoSession", "frame_snapshots", "sumo_version"]
 
 # The process's single libsumo simulation. A module-level flag is the right scope: libsumo
 # itself is process-global state, so one flag per process is exactly one per simulation.
@@ -311,3 +311,16 @@ def frame_snapshots(session: SumoSession, *, duration_s: float, step_length_s: f
         if k % every == 0 and t >= warmup_s - 1e-9:
             egos = None if choose_egos is None else choose_egos(session.vehicle_ids())
             yield session.snapshot(egos)
+
+
+def sumo_version() -> str:
+    """Installed SUMO release (the ``eclipse-sumo`` and ``libsumo`` wheels), without starting it."""
+    from importlib.metadata import PackageNotFoundError, version
+
+    parts = []
+    for dist in ("eclipse-sumo", "libsumo"):
+        try:
+            parts.append(f"{dist} {version(dist)}")
+        except PackageNotFoundError:
+            parts.append(f"{dist} not installed")
+    return ", ".join(parts)

@@ -1,0 +1,327 @@
+"""``harness run``: one scenario end to end.
+
+SUMO (through :mod:`harness.sim.sumo`) drives the traffic; every frame interval the chosen
+egos, their cooperators and the vehicles in their radar's view become frames
+(:mod:`harness.frames`); frames are collected over several steps, simulated
+(:mod:`harness.radar.signal`) and localized in batches grouped by target counts
+(:mod:`harness.localize.pipeline`) with three methods:
+
+- ``mono``: the ego's mono-static estimates, matched to the targets it sees;
+- ``bi``: the bi-static estimates (frames with a cooperator);
+- ``coop``: the cooperative localizer (frames with a cooperator).
+
+Every (frame, ego, target, method) becomes a row of ``targets.csv``, streamed to disk.
+The number of targets per system is taken as known (the paper's assumption): each system
+extracts as many targets as it has in view.
+
+Random streams (:func:`harness.sim.demand.derive_seeds`): ``egos`` samples the egos,
+``phases`` the target phases, ``codes`` each frame's two spreading codes, ``noise`` the
+receiver noise; all are drawn in frame order, so the results do not depend on how frames
+are batched.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import dataclasses
+import platform
+import resource
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from harness.config import Scenario
+from harness.frames import FrameBatch, choose_egos, concatenate_frames, make_frames, required_context_range_m
+from harness.io.results import FRAME_COLUMNS, TARGET_COLUMNS, CsvStream, summarize, timeseries, write_json
+from harness.localize.pipeline import LocalizerOptions, localize
+from harness.metrics import match_to_truth
+from harness.radar.signal import observe
+from harness.radar.waveform import random_code
+
+__all__ = ["run_scenario", "RunResult", "METHODS", "localize_frames"]
+
+METHODS = ("mono", "bi", "coop")
+
+
+@dataclass(frozen=True)
+class RunResult:
+    """What :func:`run_scenario` wrote and measured."""
+
+    out: Path
+    summary: pd.DataFrame
+    manifest: dict
+
+
+class _Profile:
+    """Wall time per stage, seconds."""
+
+    def __init__(self):
+        self.seconds: dict[str, float] = {}
+
+    @contextlib.contextmanager
+    def __call__(self, stage: str):
+        t0 = time.perf_counter()
+        try:
+            yield
+        finally:
+            self.seconds[stage] = self.seconds.get(stage, 0.0) + time.perf_counter() - t0
+
+
+def _compact(mask: np.ndarray, count: int, *arrays):
+    """Per row, the first `count` entries where `mask` holds (each row has exactly `count`)."""
+    order = np.argsort(~mask, axis=1, kind="stable")[:, :count]
+    out = []
+    for a in arrays:
+        idx = order.reshape(order.shape + (1,) * (a.ndim - 2))
+        out.append(np.take_along_axis(a, idx, axis=1))
+    return order, out
+
+
+def localize_frames(batch: FrameBatch, *, scenario: Scenario, options: LocalizerOptions,
+                    code_rng: np.random.Generator, noise_rng: np.random.Generator,
+                    profile: _Profile | None = None) -> dict[str, np.ndarray]:
+    """Simulate and localize a frame batch; the rows of ``targets.csv`` as columns.
+
+    Parameters
+    ----------
+    batch : FrameBatch
+        F frames, targets padded to K.
+    scenario : Scenario
+    options : LocalizerOptions
+    code_rng, noise_rng : numpy.random.Generator
+        Spreading codes (two per frame) and receiver noise, drawn in frame order.
+    profile : optional
+        Collects ``radar`` and ``localization`` wall times.
+
+    Returns
+    -------
+    dict of column -> ndarray
+        Columns :data:`harness.io.results.TARGET_COLUMNS`, rows ordered by frame, then
+        method (mono, bi, coop), then target slot.
+    """
+    profile = profile or _Profile()
+    radar = scenario.radar
+    F, K = batch.target_mask.shape
+    N, L, bw = radar.num_antennas, radar.code_length, radar.bandwidth_hz
+    with profile("radar"):
+        codes = random_code(code_rng, L, size=(F, 2))
+        noise = noise_rng.standard_normal((F, 2, N, L, 2)).view(complex)[..., 0]
+        noise *= np.sqrt(batch.noise_var / 2.0)
+    pieces = []  # (frame index, method index, slot, columns...)
+    for (kr, kc), idx in batch.groups_by_counts().items():
+        if kr == 0 and kc == 0:
+            continue
+        b = batch.select(idx)
+        n = idx.size
+        vis_r, vis_c = b.visible_mono, b.visible_bi
+        with profile("radar"):
+            order_r, (tau_r, th_r, amp_r) = _compact(vis_r, kr, b.delay_mono_s, b.doa_rad, b.amp_mono)
+            order_c, (tau_c, th_c, amp_c) = _compact(vis_c, kc, b.delay_bi_s, b.doa_rad, b.amp_bi)
+            common = dict(bandwidth_hz=bw, num_antennas=N, noise_var=0.0, rng=noise_rng)
+            y_r = observe(tau_r, th_r, amp_r, codes[idx, 0], **common) + noise[idx, 0]
+            y_c = observe(tau_c, th_c, amp_c, codes[idx, 1], **common) + noise[idx, 1]
+        with profile("localization"):
+            coop_xy = np.where(np.isfinite(b.coop_xy_m), b.coop_xy_m, b.ego_xy_m)  # unused when kc = 0
+            loc = localize(
+                y_r, y_c, code_mono=codes[idx, 0], code_bi=codes[idx, 1], bandwidth_hz=bw,
+                radar_xy=b.ego_xy_m, coop_xy=coop_xy, broadside_rad=b.ego_heading_rad,
+                num_mono=kr, num_bi=kc, options=options,
+            )
+            # coop sees the union of both systems' views (mono's view lies inside bi's).
+            k_u = max(kr, kc)
+            union = vis_r | vis_c
+            outputs = [("mono", vis_r, kr, loc.mono_xy), ("bi", vis_c, kc, loc.bi_xy)]
+            if kc > 0:
+                outputs.append(("coop", union, k_u, loc.coop_xy))
+            for m, (method, vis, k, est) in enumerate(outputs):
+                if k == 0 or not np.all(vis.sum(1) == k):
+                    continue
+                slots, (truth,) = _compact(vis, k, b.target_xy_m)
+                match, sq = match_to_truth(est, truth)
+                est_xy = np.take_along_axis(est, np.maximum(match, 0)[..., None], axis=1)
+                est_xy = np.where((match >= 0)[..., None], est_xy, np.nan)
+                pieces.append((np.repeat(idx, k), np.full(n * k, METHODS.index(method)), slots.ravel(),
+                               idx[:, None].repeat(k, 1), slots, est_xy, np.sqrt(sq)))
+    if not pieces:
+        return {c: np.empty(0) for c in TARGET_COLUMNS}
+    frame = np.concatenate([p[0] for p in pieces])
+    meth = np.concatenate([p[1] for p in pieces])
+    slot = np.concatenate([p[2] for p in pieces])
+    est_xy = np.concatenate([p[5].reshape(-1, 2) for p in pieces])
+    err = np.concatenate([p[6].ravel() for p in pieces])
+    order = np.lexsort((slot, meth, frame))
+    frame, meth, slot, est_xy, err = frame[order], meth[order], slot[order], est_xy[order], err[order]
+    true_xy = batch.target_xy_m[frame, slot]
+    return {
+        "time_s": batch.time_s[frame],
+        "ego_id": batch.ego_id[frame],
+        "coop_id": batch.coop_id[frame],
+        "target_id": batch.target_id[frame, slot],
+        "method": np.asarray(METHODS)[meth],
+        "ego_x_m": batch.ego_xy_m[frame, 0],
+        "ego_y_m": batch.ego_xy_m[frame, 1],
+        "coop_x_m": batch.coop_xy_m[frame, 0],
+        "coop_y_m": batch.coop_xy_m[frame, 1],
+        "true_x_m": true_xy[:, 0],
+        "true_y_m": true_xy[:, 1],
+        "est_x_m": est_xy[:, 0],
+        "est_y_m": est_xy[:, 1],
+        "err_m": err,
+        "range_m": batch.range_mono_m[frame, slot],
+        "snr_mono_db": batch.snr_mono_db[frame, slot],
+        "snr_bi_db": batch.snr_bi_db[frame, slot],
+    }
+
+
+def _frame_rows(batch: FrameBatch) -> dict[str, np.ndarray]:
+    return {
+        "time_s": batch.time_s, "ego_id": batch.ego_id, "coop_id": batch.coop_id, "status": batch.status,
+        "num_targets": batch.num_targets, "num_mono": batch.visible_mono.sum(1), "num_bi": batch.visible_bi.sum(1),
+    }
+
+
+def _versions() -> dict[str, str]:
+    from importlib.metadata import PackageNotFoundError, version
+
+    import scipy
+
+    from harness.sim.sumo import sumo_version
+
+    out = {"python": platform.python_version(), "numpy": np.__version__, "scipy": scipy.__version__,
+           "pandas": pd.__version__, "sumo": sumo_version()}
+    try:
+        out["coop-radar-harness"] = version("coop-radar-harness")
+    except PackageNotFoundError:
+        out["coop-radar-harness"] = "unknown (not installed)"
+    return out
+
+
+def _peak_rss_mb() -> float:
+    # ru_maxrss is kilobytes on Linux, bytes on macOS
+    scale = 1.0 if sys.platform == "darwin" else 1024.0
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * scale / 2**20
+
+
+def run_scenario(scenario: Scenario, *, out: str | Path, progress: bool = True, chunk_frames: int = 2048,
+                 time_bin_s: float = 10.0) -> RunResult:
+    """Run one scenario and write its outputs into ``out``.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        A loaded scenario (:func:`harness.config.load_scenario`).
+    out : path-like
+        Run folder; created if needed. Files: ``targets.csv``, ``frames.csv``,
+        ``summary.csv``, ``timeseries.csv``, ``error_over_time.png``, ``error_cdf.png``,
+        ``sumo/`` (the exact SUMO inputs) and, written last, ``manifest.json``.
+    progress : bool
+        Show a progress bar over simulated time.
+    chunk_frames : int
+        Frames collected before they are localized together (memory stays bounded by it).
+    time_bin_s : float
+        Width of the bins of ``timeseries.csv``, seconds.
+
+    Returns
+    -------
+    RunResult
+    """
+    from tqdm import tqdm
+
+    from harness import plots
+    from harness.sim.demand import derive_seeds, write_sumo_inputs
+    from harness.sim.sumo import SumoSession, frame_snapshots
+
+    t_start = time.perf_counter()
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "manifest.json").unlink(missing_ok=True)  # the manifest marks a complete run
+    sim = scenario.simulation
+    seeds = derive_seeds(sim.seed)
+    rng = {k: np.random.default_rng(seeds[k]) for k in ("egos", "phases", "codes", "noise")}
+    options = LocalizerOptions(**dataclasses.asdict(scenario.localizer))
+    prof = _Profile()
+    with prof("sumo"):
+        inputs = write_sumo_inputs(scenario, out)
+    counts = {"frames": 0, "frames_no_targets": 0, "frames_no_coop": 0, "rows": 0}
+    pending: list[FrameBatch] = []
+
+    def flush(tw: CsvStream, fw: CsvStream):
+        if not pending:
+            return
+        batch = concatenate_frames(pending) if len(pending) > 1 else pending[0]
+        pending.clear()
+        rows = localize_frames(batch, scenario=scenario, options=options, code_rng=rng["codes"],
+                               noise_rng=rng["noise"], profile=prof)
+        with prof("writing"):
+            tw.write(rows)
+            fw.write(_frame_rows(batch))
+
+    bar = tqdm(total=sim.duration_s, unit="sim s", desc=f"{scenario.name or 'run'}", disable=not progress,
+               bar_format="{l_bar}{bar}| {n:.0f}/{total:.0f} sim s [{elapsed}<{remaining}]")
+    with CsvStream(out / "targets.csv", TARGET_COLUMNS) as tw, CsvStream(out / "frames.csv", FRAME_COLUMNS) as fw, \
+            SumoSession(inputs.config_file, context_range_m=required_context_range_m(scenario.radar, scenario.pairing)) as session:
+        snaps = frame_snapshots(
+            session, duration_s=sim.duration_s, step_length_s=sim.step_length_s,
+            frame_interval_s=sim.frame_interval_s, warmup_s=sim.warmup_s,
+            choose_egos=lambda ids: choose_egos(ids, max_egos=scenario.pairing.max_egos, rng=rng["egos"]),
+        )
+        buffered = 0
+        while True:
+            with prof("sumo"):
+                snap = next(snaps, None)
+            if snap is None:
+                break
+            with prof("frames"):
+                batch = make_frames(snap, radar=scenario.radar, link=scenario.link_budget,
+                                    pairing=scenario.pairing, rng=rng["phases"])
+            counts["frames"] += batch.num_frames
+            counts["frames_no_targets"] += int(np.sum(batch.num_targets == 0))
+            counts["frames_no_coop"] += int(np.sum(batch.coop_id == ""))
+            pending.append(batch)
+            buffered += batch.num_frames
+            if buffered >= chunk_frames:
+                flush(tw, fw)
+                buffered = 0
+            bar.update(snap.time_s - bar.n)
+        flush(tw, fw)
+        counts["rows"] = tw.rows
+        bar.update(sim.duration_s - bar.n)
+    bar.close()
+
+    with prof("writing"):
+        summary = summarize(out / "targets.csv", methods=list(METHODS))
+        series = timeseries(out / "targets.csv", bin_s=time_bin_s)
+        for name, table in (("summary.csv", summary), ("timeseries.csv", series)):
+            from harness.io.atomic import atomic_path
+
+            with atomic_path(out / name) as tmp:
+                table.to_csv(tmp, index=False, float_format="%.6g")
+        errors = pd.read_csv(out / "targets.csv", usecols=["method", "err_m"])
+        title = f"{scenario.name}: seed {sim.seed}"
+        from harness.io.atomic import atomic_path
+
+        with atomic_path(out / "error_over_time.png") as tmp:
+            plots.error_over_time(tmp, series, title)
+        with atomic_path(out / "error_cdf.png") as tmp:
+            plots.error_cdf(tmp, {m: errors.loc[errors.method == m, "err_m"].to_numpy() for m in METHODS}, title)
+    wall = time.perf_counter() - t_start
+    manifest = {
+        "scenario": scenario.to_dict(),
+        "scenario_hash": scenario.scenario_hash(),
+        "seed": sim.seed,
+        "sumo_seed": inputs.sumo_seed,
+        "sumo_config": str(Path("sumo") / inputs.config_file.name),
+        "network": str(inputs.net_file),
+        "versions": _versions(),
+        "counts": counts,
+        "profile_s": {k: round(v, 3) for k, v in sorted(prof.seconds.items())},
+        "wall_s": round(wall, 3),
+        "peak_rss_mb": round(_peak_rss_mb(), 1),
+        "time_bin_s": time_bin_s,
+    }
+    write_json(out / "manifest.json", manifest)
+    return RunResult(out=out, summary=summary, manifest=manifest)

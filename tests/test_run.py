@@ -1,0 +1,105 @@
+"""`harness run` end to end on a small grid scenario (SUMO in the loop)."""
+
+import json
+import subprocess
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from harness.cli import main
+from harness.io.results import FRAME_COLUMNS, TARGET_COLUMNS
+from harness.sim.nets import REPO_ROOT, sumo_binary
+from sumo_fcd import read_fcd
+
+pytestmark = pytest.mark.slow
+
+SMALL = f"""\
+name: small
+network: {REPO_ROOT / 'sumo_nets' / 'grid.net.xml'}
+demand: {{period_s: 0.4}}
+simulation: {{duration_s: 40, step_length_s: 0.1, frame_interval_s: 1.0, warmup_s: 15, seed: 4}}
+pairing: {{max_egos: 6}}
+"""
+
+
+@pytest.fixture(scope="module")
+def small_run(tmp_path_factory):
+    d = tmp_path_factory.mktemp("small")
+    (d / "small.yaml").write_text(SMALL)
+    assert main(["run", str(d / "small.yaml"), "--out", str(d / "run"), "--quiet", "--time-bin", "5"]) == 0
+    return d
+
+
+def test_outputs_complete(small_run):
+    out = small_run / "run"
+    for name in ("targets.csv", "frames.csv", "summary.csv", "timeseries.csv", "error_over_time.png",
+                 "error_cdf.png", "manifest.json", "sumo/run.sumocfg"):
+        assert (out / name).stat().st_size > 0, name
+    t = pd.read_csv(out / "targets.csv")
+    assert tuple(t.columns) == TARGET_COLUMNS and len(t) > 0
+    assert set(t.method) == {"mono", "bi", "coop"}
+    f = pd.read_csv(out / "frames.csv", keep_default_na=False)
+    assert tuple(f.columns) == FRAME_COLUMNS
+    m = json.loads((out / "manifest.json").read_text())
+    assert m["counts"]["frames"] == len(f)  # every frame recorded, with or without targets
+    assert {"sumo", "numpy", "coop-radar-harness"} <= set(m["versions"])
+    assert len(m["scenario_hash"]) == 64 and m["seed"] == 4
+    assert {"sumo", "frames", "radar", "localization", "writing"} <= set(m["profile_s"])
+    s = pd.read_csv(out / "summary.csv")
+    assert list(s.method) == ["mono", "bi", "coop"]
+    # summary counts equal the rows of targets.csv
+    assert s.set_index("method")["targets"].to_dict() == t.groupby("method").err_m.count().to_dict()
+    ts = pd.read_csv(out / "timeseries.csv")
+    assert ts.targets.sum() == t.err_m.notna().sum()
+    # frames without a cooperator have mono rows only
+    no_coop = f[f.coop_id == ""]
+    if len(no_coop):
+        rows = t.merge(no_coop[["time_s", "ego_id"]], on=["time_s", "ego_id"])
+        assert set(rows.method) <= {"mono"}
+
+
+def test_targets_are_in_view(small_run):
+    t = pd.read_csv(small_run / "run" / "targets.csv")
+    assert (t.range_m <= 50.0 + 1e-9).all() and (t.range_m >= 1.0).all()
+    d = np.hypot(t.true_x_m - t.ego_x_m, t.true_y_m - t.ego_y_m)
+    np.testing.assert_allclose(d, t.range_m, rtol=1e-7, atol=1e-5)  # CSV keeps 9 digits
+
+
+def test_ego_positions_match_plain_sumo(small_run, tmp_path):
+    run = small_run / "run"
+    fcd_file = tmp_path / "fcd.xml"
+    subprocess.run([sumo_binary("sumo"), "-c", str(run / "sumo" / "run.sumocfg"), "--fcd-output", str(fcd_file),
+                    "--precision", "6"], check=True, capture_output=True)
+    fcd = read_fcd(fcd_file)
+    t = pd.read_csv(run / "targets.csv", dtype={"ego_id": str}).drop_duplicates(["time_s", "ego_id"])
+    assert len(t) > 10
+    for row in t.itertuples():
+        x, y, _ = fcd[round(row.time_s, 6)][row.ego_id]
+        assert abs(row.ego_x_m - x) < 2e-6 and abs(row.ego_y_m - y) < 2e-6  # fcd --precision 6
+
+
+def test_same_seed_same_bytes(small_run):
+    again = small_run / "again"
+    assert main(["run", str(small_run / "small.yaml"), "--out", str(again), "--quiet", "--time-bin", "5"]) == 0
+    for name in ("targets.csv", "frames.csv", "summary.csv", "timeseries.csv"):
+        assert (again / name).read_bytes() == (small_run / "run" / name).read_bytes(), name
+
+
+@pytest.mark.parametrize(
+    "yaml_text, needle",
+    [
+        ("network: nowhere.net.xml\n", "network"),
+        ("network: sumo_nets/grid.net.xml\nsimulation: {duration_s: -5}\n", "simulation.duration_s"),
+        ("network: sumo_nets/grid.net.xml\nlocalizer: {estimator: music}\n", "localizer.estimator"),
+        ("network: sumo_nets/grid.net.xml\nradar: {colour: red}\n", "radar.colour"),
+    ],
+)
+def test_bad_scenario_writes_nothing(tmp_path, capsys, yaml_text, needle):
+    path = tmp_path / "bad.yaml"
+    path.write_text(yaml_text)
+    out = tmp_path / "out"
+    assert main(["run", str(path), "--out", str(out), "--quiet"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and str(path) in err and needle in err, err
+    assert not out.exists()
