@@ -15,10 +15,11 @@ and a zero-padded 2-D FFT evaluates it on the grid (CONVENTIONS.md: the FFT comp
 
 ``fft`` is the paper's method: grid peak, least-squares amplitude of that one target,
 successive cancellation. ``nomp`` adds the Newtonized-OMP steps of Mamandipoor, Ramasamy
-and Madhow (IEEE TSP 2016) in 2-D: Newton steps on ``|G|^2`` from each grid peak, cyclic
-re-refinement of every detected target against the others after each detection, and a
-joint least-squares fit of all amplitudes. With it a grid a few times oversampled serves
-as well as a fine one.
+and Madhow (IEEE TSP 2016) in 2-D: Newton steps on ``|G|^2`` from each grid peak, then,
+after each detection, a joint re-fit of every target found so far (Levenberg-Marquardt on
+all delays, angles and complex amplitudes; NOMP's cyclic refinement, done jointly so it
+converges quadratically). With it a grid a few times oversampled serves as well as a fine
+one.
 """
 
 from __future__ import annotations
@@ -172,7 +173,9 @@ class _Model:
             q01 = np.einsum("fkn,fnk->fk", a, t[..., K:])
             q10 = np.einsum("fkn,fnk->fk", a * p, t[..., :K])
             grad = np.real(gamma.conj() * np.stack([q00, q00, q01, q10], 1)).reshape(F, 4 * K)
-            damped = normal + lam[:, None, None] * (np.diagonal(normal, axis1=1, axis2=2)[:, :, None] * eye)
+            diag = np.diagonal(normal, axis1=1, axis2=2)
+            # Marquardt scaling, plus a tiny ridge for degenerate columns (a zero amplitude)
+            damped = normal + (lam[:, None] * diag + 1e-12 * diag.max(1, keepdims=True) + 1e-300)[:, :, None] * eye
             step = np.linalg.solve(damped, grad[..., None])[..., 0].reshape(F, 4, K)
             amp_new = amp + step[:, 0] + 1j * step[:, 1]
             nu_new, u_new = _wrap(nu + step[:, 2], u + step[:, 3])
@@ -204,8 +207,8 @@ def estimate(
     method: EstimatorName = "nomp",
     grid: tuple[int, int] | None = None,
     newton_steps: int = 3,
-    cyclic_rounds: int = 0,
-    joint_iterations: int = 3,
+    joint_iterations: int = 2,
+    final_iterations: int = 2,
     workers: int | None = None,
 ) -> Estimates:
     """Estimate K delays, DOAs and amplitudes per frame by successive cancellation.
@@ -222,16 +225,16 @@ def estimate(
         K, the number of targets to extract (>= 0).
     method : {"fft", "nomp"}
         ``"fft"``: the paper's on-grid sequential estimator. ``"nomp"``: with Newton
-        refinement, cyclic re-estimation and a joint amplitude fit.
+        refinement of each detection and a joint re-fit of all detected targets.
     grid : (M_tau, M_theta), optional
         FFT sizes over delay and angle; at least (L, N). Default :data:`DEFAULT_GRID`.
     newton_steps : int
         Newton iterations per refinement (``nomp``).
-    cyclic_rounds : int
-        Passes over all detected targets after each new detection (``nomp``).
     joint_iterations : int
-        Levenberg-Marquardt iterations on all targets jointly once all K are detected
-        (``nomp``); 0 keeps the cyclic estimates with a joint least-squares amplitude fit.
+        Levenberg-Marquardt iterations on all targets detected so far, after each new
+        detection (``nomp``).
+    final_iterations : int
+        Extra iterations once all K targets are detected (``nomp``).
     workers : int, optional
         Passed to :func:`scipy.fft.fft2`.
 
@@ -270,13 +273,7 @@ def estimate(
     max_step = (1.0 / m_tau, 2.0 / m_theta)  # one grid cell: stay in the peak's basin
     refine = method == "nomp"
 
-    def refine_one(j: int):
-        # Put target j back, re-fit it against everything else, take it out again.
-        zj = z + amp[:, j, None, None] * model.atom_z(nu[:, j], u[:, j])
-        nu[:, j], u[:, j] = model.newton(zj, nu[:, j], u[:, j], steps=newton_steps, max_step=max_step)
-        amp[:, j] = model.matched(zj, nu[:, j], u[:, j]) / model.norm
-        return zj - amp[:, j, None, None] * model.atom_z(nu[:, j], u[:, j])
-
+    r = y
     for k in range(K):
         spec = scipy.fft.fft2(z, s=(m_theta, m_tau), axes=(1, 2), workers=workers)
         flat = np.argmax(np.abs(spec).reshape(F, -1), axis=1)
@@ -285,19 +282,17 @@ def estimate(
         if refine:
             nu[:, k], u[:, k] = model.newton(z, nu[:, k], u[:, k], steps=newton_steps, max_step=max_step)
         amp[:, k] = model.matched(z, nu[:, k], u[:, k]) / model.norm
-        z = z - amp[:, k, None, None] * model.atom_z(nu[:, k], u[:, k])
         if refine:
-            for _ in range(cyclic_rounds):
-                for j in range(k + 1):
-                    z = refine_one(j)
-
-    if refine and K > 0:
-        # Joint least squares of all amplitudes given the refined (nu, u), then all at once.
-        a, b = model.phases(nu, u)
-        rhs = np.einsum("fkn,fnl,fkl->fk", a, z_full, b)
-        amp = np.linalg.solve(model.gram(nu, u), rhs[..., None])[..., 0]
-        nu, u, amp, r = model.joint_refine(y, spectrum, nu, u, amp, iterations=joint_iterations)
-    else:
+            # Re-fit every target found so far against the others before looking for the
+            # next: a strong target biased by an undetected neighbour would otherwise leave
+            # a residual peak stronger than a weak target (NOMP's cyclic step, done jointly).
+            n_iter = joint_iterations + (final_iterations if k == K - 1 else 0)
+            nu[:, : k + 1], u[:, : k + 1], amp[:, : k + 1], r = model.joint_refine(
+                y, spectrum, nu[:, : k + 1], u[:, : k + 1], amp[:, : k + 1], iterations=n_iter)
+            z = spectrum.conj()[:, None, :] * r
+        else:
+            z = z - amp[:, k, None, None] * model.atom_z(nu[:, k], u[:, k])
+    if not refine:
         # Residual in the observation domain: r = y - sum_k a_k h_k.
         r = y - np.einsum("fk,fknl->fnl", amp, model.atoms(nu, u, spectrum))
     dof = max(N * L - 2 * K, 1)
