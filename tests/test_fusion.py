@@ -4,7 +4,7 @@ import numpy as np
 
 from harness.localize.bounds import single_target_param_crb
 from harness.localize.estimate import Estimates
-from harness.localize.fuse import FusionInputs, fuse
+from harness.localize.fuse import FusionInputs, fuse, parameter_covariances
 from harness.localize.geometry import bistatic_location, delay_bi_s, delay_mono_s, doa_rad, mono_location
 from harness.radar.waveform import random_code
 
@@ -22,9 +22,11 @@ def _inputs(rng, F=200, noise=True):
     g = (lambda: rng.standard_normal(th.shape)) if noise else (lambda: 0.0)
     er = Estimates(tau_r + np.sqrt(var_tau) * g(), th + np.sqrt(var_th) * g(), amp, np.ones(F))
     ec = Estimates(tau_c + np.sqrt(var_tau) * g(), th + np.sqrt(var_th) * g(), amp, np.ones(F))
+    cov = dict(bandwidth_hz=150e6, num_antennas=10)
     inp = FusionInputs(
         xy_mono=mono_location(er.delay_s, er.doa_rad, radar, b), xy_bi=bistatic_location(ec.delay_s, ec.doa_rad, radar, coop, b),
         mono=er, bi=ec, radar_xy=radar, coop_xy=coop, broadside_rad=b, code_mono=code, code_bi=code,
+        param_cov_mono=parameter_covariances(er, code, **cov), param_cov_bi=parameter_covariances(ec, code, **cov),
         bandwidth_hz=150e6, num_antennas=10,
     )
     return inp, t

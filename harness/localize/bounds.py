@@ -191,6 +191,7 @@ def param_fim(
     bandwidth_hz: float,
     num_antennas: int,
     noise_var,
+    singular: Literal["raise", "zero"] = "raise",
 ) -> np.ndarray:
     """Fisher information on (delay, DOA) of K targets, amplitudes as nuisance.
 
@@ -211,6 +212,10 @@ def param_fim(
         N, receive ULA with half-wavelength spacing.
     noise_var : float or array_like (F,)
         sigma^2 per complex sample.
+    singular : {"raise", "zero"}
+        Frames whose targets coincide in (delay, DOA), so that their amplitudes cannot be
+        told apart: raise ValueError, or give those frames zero information (an infinite
+        bound), as wanted for estimates that may have landed on one object twice.
 
     Returns
     -------
@@ -233,13 +238,15 @@ def param_fim(
     df = float(_positive(bandwidth_hz, "bandwidth_hz")) / pw.shape[1]
     sigma2 = _per_frame(_positive(noise_var, "noise_var"), "noise_var", f)
 
-    fim_nu = _fim_nu_theta(tau * df, theta, amp, pw, n_ant)  # (F, 2K, 2K), nu units
+    if singular not in ("raise", "zero"):
+        raise ValueError(f"singular must be 'raise' or 'zero', got {singular!r}")
+    fim_nu = _fim_nu_theta(tau * df, theta, amp, pw, n_ant, singular)  # (F, 2K, 2K), nu units
     scale = np.tile(np.array([df, 1.0]), k)  # d nu / d tau = df
     fim = fim_nu * scale[:, None] * scale[None, :]
     return (2.0 / sigma2)[:, None, None] * fim
 
 
-def _fim_nu_theta(nu, theta, amp, pw, n_ant) -> np.ndarray:
+def _fim_nu_theta(nu, theta, amp, pw, n_ant, singular="raise") -> np.ndarray:
     """Re(D^H P D) over (nu, theta), without the 2/sigma^2 factor. Shapes (F, K)."""
     f, k = nu.shape
     u = np.sin(theta)
@@ -282,14 +289,17 @@ def _fim_nu_theta(nu, theta, amp, pw, n_ant) -> np.ndarray:
     # would hide that from solve(), so test the normalised Gram's smallest eigenvalue.
     dg = np.sqrt(np.real(np.diagonal(g_hh, axis1=-2, axis2=-1)))
     min_ev = np.linalg.eigvalsh(g_hh / (dg[:, :, None] * dg[:, None, :]))[:, 0]
-    if np.any(min_ev < 1e-12):
-        bad = np.flatnonzero(min_ev < 1e-12)
+    bad = min_ev < 1e-12
+    if np.any(bad) and singular == "raise":
+        idx = np.flatnonzero(bad)
         raise ValueError(
             f"targets with identical (delay, DOA) make the amplitudes unidentifiable; "
-            f"frames {bad.tolist()}, nu={nu[bad].tolist()}, theta={theta[bad].tolist()}"
+            f"frames {idx.tolist()}, nu={nu[idx].tolist()}, theta={theta[idx].tolist()}"
         )
+    g_hh = np.where(bad[:, None, None], np.eye(k), g_hh)  # placeholder; zeroed below
     proj = dh @ np.linalg.solve(g_hh, np.conj(np.swapaxes(dh, -1, -2)))
     out = np.real(dd - proj)
+    out = np.where(bad[:, None, None], 0.0, out)
     return 0.5 * (out + np.swapaxes(out, -1, -2))
 
 
@@ -302,10 +312,12 @@ def param_crb(
     bandwidth_hz: float,
     num_antennas: int,
     noise_var,
+    singular: Literal["raise", "zero"] = "raise",
 ) -> np.ndarray:
     """CRB covariance of (delay, DOA) per target, interference between targets included.
 
-    Same parameters as :func:`param_fim`.
+    Same parameters as :func:`param_fim`; with ``singular="zero"`` coincident targets get
+    an infinite bound.
 
     Returns
     -------
@@ -316,7 +328,7 @@ def param_crb(
     """
     fim = param_fim(
         delay_s, doa_rad, amplitude, code,
-        bandwidth_hz=bandwidth_hz, num_antennas=num_antennas, noise_var=noise_var,
+        bandwidth_hz=bandwidth_hz, num_antennas=num_antennas, noise_var=noise_var, singular=singular,
     )
     return _diag_blocks(_inv_sym(fim), fim.shape[-1] // 2)
 

@@ -5,16 +5,18 @@ Each method maps the paired estimates of F frames to one location per pair:
 - ``amplitude``: the paper's eq. (29), weights ``|alpha_k|`` and ``|beta_k|``. It ignores
   that both systems measure the angle equally poorly (the same array) and the delay very
   well, so it averages along the direction where one estimate is far better than the other.
-- ``covariance``: each system's location covariance ``C = J diag(var_tau, var_theta) J^T``,
-  with the single-target CRB of (tau, theta) at the *estimated* SNR ``|a|^2 / sigma_hat^2``
-  (:func:`harness.localize.bounds.single_target_param_crb`) and ``J`` the Jacobian of the
-  location formula (eq. 23 or the ellipse) at the estimate; fused by inverse covariances,
+- ``covariance``: each system's location covariance ``C = J C_param J^T``, with ``C_param``
+  the CRB of (tau, theta) evaluated at the estimates (estimated amplitudes and noise, all
+  K estimates of the system together, so an estimate crowded by neighbours, or found twice,
+  is trusted less; :func:`parameter_covariances`) and ``J`` the Jacobian of the location
+  formula (eq. 23 or the ellipse) at the estimate; fused by inverse covariances,
   ``x = (C_r^-1 + C_c^-1)^-1 (C_r^-1 x_r + C_c^-1 x_c)``. A pair whose difference is
   implausible under ``C_r + C_c`` (chi-square above :data:`GATE_CHI2`) is not one target:
   it keeps the single-system estimate with the smaller covariance instead of an average of
   two different objects.
 - ``wls``: one location fitted to both delays and both angles,
-  ``min_x sum_m (z_m - h_m(x))^2 / var_m`` over ``z = (tau_r, theta_r, tau_c, theta_c)``, by
+  ``min_x sum_s (z_s - h_s(x))^T C_param,s^-1 (z_s - h_s(x))`` over each system's
+  ``z_s = (tau_s, theta_s)``, by
   Gauss-Newton from the ``covariance`` result. It uses the exact forward model, so it stays
   right where the location formulas are strongly non-linear (close to the baseline). Gated
   like ``covariance``.
@@ -27,7 +29,7 @@ from typing import Callable
 
 import numpy as np
 
-from harness.localize.bounds import location_jacobians, single_target_param_crb
+from harness.localize.bounds import location_jacobians, param_crb
 from harness.localize.estimate import Estimates
 from harness.localize.geometry import delay_bi_s, delay_mono_s, doa_rad
 from harness.radar.waveform import SPEED_OF_LIGHT_M_S as C0
@@ -49,6 +51,10 @@ class FusionInputs:
     broadside_rad : ndarray, shape (F,)
     code_mono, code_bi : ndarray, shape (L,) or (F, L)
         Time-domain spreading codes.
+    param_cov_mono, param_cov_bi : ndarray, shape (F, P, 2, 2)
+        Covariance of each estimate's (delay [s], DOA [rad]): the K-target CRB at the
+        estimates (:func:`parameter_covariances`); infinite for an estimate that shares its
+        (delay, DOA) with another one (a target found twice).
     bandwidth_hz : float
     num_antennas : int
     """
@@ -62,6 +68,8 @@ class FusionInputs:
     broadside_rad: np.ndarray
     code_mono: np.ndarray
     code_bi: np.ndarray
+    param_cov_mono: np.ndarray | None
+    param_cov_bi: np.ndarray | None
     bandwidth_hz: float
     num_antennas: int
 
@@ -110,21 +118,39 @@ def _inv2(m):
     return np.stack([np.stack([d, -b], -1), np.stack([-c, a], -1)], -2) / det[..., None, None]
 
 
+def parameter_covariances(est: Estimates, code, *, bandwidth_hz: float, num_antennas: int) -> np.ndarray:
+    """The K-target CRB of (delay, DOA) at a system's estimates, shape (F, K, 2, 2).
+
+    The estimated amplitudes and noise variance stand in for the true ones (SNR capped at
+    120 dB so noise-free data stay finite); estimates on top of each other get an infinite
+    covariance.
+    """
+    floor = 1e-12 * np.max(np.abs(est.amplitude) ** 2, axis=1, initial=np.finfo(float).tiny)
+    return param_crb(
+        est.delay_s, np.clip(est.doa_rad, -_MAX_ABS_DOA, _MAX_ABS_DOA), est.amplitude, code,
+        bandwidth_hz=bandwidth_hz, num_antennas=num_antennas, noise_var=np.maximum(est.noise_var, floor),
+        singular="zero",
+    )
+
+
+# Covariance (m^2) given to a location the CRB cannot bound (a target found twice).
+_NO_INFORMATION_M2 = 1e12
+
+
 def _location_covariances(inp: FusionInputs):
+    """Location covariances (F, P, 2, 2) and parameter weights (inverse covariances) per system."""
     out = []
-    for est, code, jac in (
-        (inp.mono, inp.code_mono, _mono_jacobian(inp.mono, inp.broadside_rad)),
-        (inp.bi, inp.code_bi, _bi_jacobian(inp.bi, inp.radar_xy, inp.coop_xy, inp.broadside_rad)),
+    for cov_p, jac in (
+        (inp.param_cov_mono, _mono_jacobian(inp.mono, inp.broadside_rad)),
+        (inp.param_cov_bi, _bi_jacobian(inp.bi, inp.radar_xy, inp.coop_xy, inp.broadside_rad)),
     ):
-        snr = np.abs(est.amplitude) ** 2 / np.maximum(est.noise_var, np.finfo(float).tiny)[:, None]
-        var_tau, var_theta = single_target_param_crb(
-            np.maximum(snr, 1e-12), np.clip(est.doa_rad, -_MAX_ABS_DOA, _MAX_ABS_DOA), code,
-            bandwidth_hz=inp.bandwidth_hz, num_antennas=inp.num_antennas,
-        )
-        cov = np.einsum("fpik,fpk,fpjk->fpij", jac, np.stack([var_tau, var_theta], -1), jac)
+        finite = np.all(np.isfinite(cov_p), axis=(-2, -1))
+        cov_p = np.where(finite[..., None, None], cov_p, 0.0)
+        cov = np.einsum("fpik,fpkl,fpjl->fpij", jac, cov_p, jac)
         # A ridge far below any error that matters keeps degenerate geometry invertible.
-        cov = cov + 1e-12 * np.eye(2)
-        out.append((cov, var_tau, var_theta))
+        cov = np.where(finite[..., None, None], cov + 1e-12 * np.eye(2), _NO_INFORMATION_M2 * np.eye(2))
+        weight = np.where(finite[..., None, None], _inv2(cov_p + 1e-300 * np.eye(2)), 0.0)
+        out.append((cov, weight))
     return out
 
 
@@ -138,10 +164,10 @@ def _covariance_fused(inp: FusionInputs):
 
     Returns the fused locations (F, P, 2), a mask (F, P) of pairs whose difference is
     within :data:`GATE_CHI2` of its covariance ``C_r + C_c``, the single-system estimate
-    with the smaller covariance trace (F, P, 2), and the parameter variances
-    ``(var_tau_r, var_theta_r, var_tau_c, var_theta_c)``.
+    with the smaller covariance trace (F, P, 2), and each system's parameter weights
+    (inverse (delay, DOA) covariances, (F, P, 2, 2)).
     """
-    (c_r, vt_r, vth_r), (c_c, vt_c, vth_c) = _location_covariances(inp)
+    (c_r, w_r), (c_c, w_c) = _location_covariances(inp)
     i_r, i_c = _inv2(c_r), _inv2(c_c)
     rhs = np.einsum("fpij,fpj->fpi", i_r, inp.xy_mono) + np.einsum("fpij,fpj->fpi", i_c, inp.xy_bi)
     fused = np.einsum("fpij,fpj->fpi", _inv2(i_r + i_c), rhs)
@@ -149,7 +175,7 @@ def _covariance_fused(inp: FusionInputs):
     chi2 = np.einsum("fpi,fpij,fpj->fp", d, _inv2(c_r + c_c), d)
     better_mono = np.trace(c_r, axis1=-2, axis2=-1) <= np.trace(c_c, axis1=-2, axis2=-1)
     single = np.where(better_mono[..., None], inp.xy_mono, inp.xy_bi)
-    return fused, chi2 <= GATE_CHI2, single, (vt_r, vth_r, vt_c, vth_c)
+    return fused, chi2 <= GATE_CHI2, single, (w_r, w_c)
 
 
 def _covariance(inp: FusionInputs) -> np.ndarray:
@@ -162,25 +188,18 @@ def _wrap_angle(a):
 
 
 def _wls(inp: FusionInputs, *, iterations: int = 3) -> np.ndarray:
-    x, consistent, single, (vt_r, vth_r, vt_c, vth_c) = _covariance_fused(inp)
-    z = np.stack([inp.mono.delay_s, inp.mono.doa_rad, inp.bi.delay_s, inp.bi.doa_rad], -1)  # (F, P, 4)
-    wgt = 1.0 / np.stack([vt_r, vth_r, vt_c, vth_c], -1)
+    x, consistent, single, (w_r, w_c) = _covariance_fused(inp)
+    z_r = np.stack([inp.mono.delay_s, inp.mono.doa_rad], -1)  # (F, P, 2)
+    z_c = np.stack([inp.bi.delay_s, inp.bi.doa_rad], -1)
     for _ in range(iterations):
-        pred = np.stack(
-            [
-                delay_mono_s(x, inp.radar_xy),
-                doa_rad(x, inp.radar_xy, inp.broadside_rad),
-                delay_bi_s(x, inp.radar_xy, inp.coop_xy),
-                doa_rad(x, inp.radar_xy, inp.broadside_rad),
-            ],
-            -1,
-        )
-        res = z - pred
-        res[..., 1::2] = _wrap_angle(res[..., 1::2])
-        g_mono, g_bi = location_jacobians(x, inp.radar_xy, inp.coop_xy, inp.broadside_rad)
-        jac = np.concatenate([g_mono, g_bi], axis=-2)  # (F, P, 4, 2): rows tau_r, th, tau_c, th
-        normal = np.einsum("fpmi,fpm,fpmj->fpij", jac, wgt, jac)
-        grad = np.einsum("fpmi,fpm,fpm->fpi", jac, wgt, res)
+        theta = doa_rad(x, inp.radar_xy, inp.broadside_rad)
+        res_r = z_r - np.stack([delay_mono_s(x, inp.radar_xy), theta], -1)
+        res_c = z_c - np.stack([delay_bi_s(x, inp.radar_xy, inp.coop_xy), theta], -1)
+        for res in (res_r, res_c):
+            res[..., 1] = _wrap_angle(res[..., 1])
+        g_r, g_c = location_jacobians(x, inp.radar_xy, inp.coop_xy, inp.broadside_rad)  # rows (tau, theta)
+        normal = np.einsum("fpmi,fpmn,fpnj->fpij", g_r, w_r, g_r) + np.einsum("fpmi,fpmn,fpnj->fpij", g_c, w_c, g_c)
+        grad = np.einsum("fpmi,fpmn,fpn->fpi", g_r, w_r, res_r) + np.einsum("fpmi,fpmn,fpn->fpi", g_c, w_c, res_c)
         x = x + np.einsum("fpij,fpj->fpi", _inv2(normal), grad)
     return np.where(consistent[..., None], x, single)
 
