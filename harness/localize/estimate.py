@@ -73,10 +73,64 @@ def _wrap(nu, u):
     return np.mod(nu, 1.0), np.mod(u + 1.0, 2.0) - 1.0
 
 
+def _cis_powers(x, n: int) -> np.ndarray:
+    """``exp(j m x)`` for ``m = 0 .. n-1``, shape ``x.shape + (n,)``.
+
+    Repeated multiplication by ``exp(j x)`` costs one complex product per entry where
+    ``np.exp`` costs a complex exponential (six times slower); the phase error grows as
+    ``m eps``, below 1e-13 rad for the sizes used here.
+    """
+    x = np.asarray(x, dtype=float)
+    out = np.empty(x.shape + (n,), dtype=complex)
+    out[..., 0] = 1.0
+    if n > 1:
+        step = out[..., 1:]
+        np.cos(x, out=step.real[..., 0])
+        np.sin(x, out=step.imag[..., 0])
+        step[...] = step[..., :1]
+        np.cumprod(step, axis=-1, out=step)
+    return out
+
+
+def _grid_spectrum(z, m_tau: int, m_theta: int, workers) -> np.ndarray:
+    """Zero-padded 2-D FFT of de-spread data in single precision, shape (F, M_theta, M_tau).
+
+    Only its peak is used: as the paper's on-grid estimate or as the refinement's start.
+    Single precision can move that peak only between two cells equal to ~1e-7. The axes
+    are padded and transformed one at a time, so the delay FFT runs on N rows, not M_theta.
+    """
+    F, N, L = z.shape
+    rows = np.zeros((F, N, m_tau), dtype=np.complex64)
+    rows[..., :L] = z
+    rows = scipy.fft.fft(rows, axis=2, overwrite_x=True, workers=workers)
+    grid = np.zeros((F, m_theta, m_tau), dtype=np.complex64)
+    grid[:, :N] = rows
+    return scipy.fft.fft(grid, axis=1, overwrite_x=True, workers=workers)
+
+
+def _remove_atom(spec, amp, a, bw) -> None:
+    """Subtract atoms ``amp conj(A_p) conj(B_l) w_l`` from their grid spectrum, in place.
+
+    The atom is separable, so its 2-D FFT is the outer product of two short 1-D FFTs:
+    a rank-1 update (M_theta M_tau products) instead of a new FFT of the residual.
+    ``spec`` (F, M_theta, M_tau), ``amp`` (F,), ``a`` (F, N), ``bw = conj(B) w`` (F, L).
+    """
+    _, m_theta, m_tau = spec.shape
+    r_theta = scipy.fft.fft(a.conj() * amp[:, None], n=m_theta, axis=-1).astype(np.complex64)
+    r_tau = scipy.fft.fft(bw, n=m_tau, axis=-1).astype(np.complex64)
+    spec -= r_theta[:, :, None] * r_tau[:, None, :]
+
+
 class _Model:
-    """Matched-filter algebra of one batch: de-spread data and index vectors."""
+    """Matched-filter algebra of one batch: de-spread data and index vectors.
+
+    Phase vectors ``A_p = exp(j pi p u)`` (antennas) and ``B_l = exp(j 2 pi l nu)``
+    (frequency bins) are computed once per parameter value and passed around; every sum
+    over antennas or bins is a batched matrix product.
+    """
 
     def __init__(self, spectrum: np.ndarray, num_antennas: int, num_bins: int):
+        self.s = spectrum  # (F or 1, L)
         self.w = np.abs(spectrum) ** 2  # (F or 1, L): |s_l|^2
         self.p = np.arange(num_antennas, dtype=float)
         self.l = np.arange(num_bins, dtype=float)
@@ -84,36 +138,44 @@ class _Model:
 
     def phases(self, nu, u):
         """A_p = exp(j pi p u), B_l = exp(j 2 pi l nu): shapes (..., N), (..., L)."""
-        return np.exp(1j * np.pi * self.p * u[..., None]), np.exp(2j * np.pi * self.l * nu[..., None])
+        return _cis_powers(np.pi * u, len(self.p)), _cis_powers(2 * np.pi * nu, len(self.l))
 
-    def matched(self, z, nu, u):
-        """G(nu, u) for each frame, shape (F,)."""
-        a, b = self.phases(nu, u)
-        return np.einsum("fn,fnl,fl->f", a, z, b)
+    @staticmethod
+    def matched(z, a, b):
+        """G = sum_{p, l} A_p z[p, l] B_l for each frame, (F,); a (F, N), b (F, L)."""
+        return (a[:, None, :] @ (z @ b[:, :, None]))[:, 0, 0]
 
-    def atom_z(self, nu, u):
+    def atom_z(self, a, b):
         """De-spread unit-amplitude atom conj(s) h = w_l conj(A_p) conj(B_l), (F, N, L)."""
-        a, b = self.phases(nu, u)
         return a.conj()[:, :, None] * (b.conj() * self.w)[:, None, :]
 
+    def derivatives(self, z, nu, u):
+        """G and its partial derivatives at (nu, u): ``d[:, i, j] = d^i/du^i d^j/dnu^j G``, i, j <= 2.
+
+        Returns ``d`` of shape (F, 3, 3) and the phase vectors ``a`` (F, N), ``b`` (F, L).
+        """
+        a, b = self.phases(nu, u)
+        jl = 2j * np.pi * self.l
+        jp = 1j * np.pi * self.p
+        zb = z @ np.stack([b, b * jl, b * jl**2], -1)  # (F, N, 3)
+        return np.stack([a, a * jp, a * jp**2], 1) @ zb, a, b
+
     def newton(self, z, nu, u, *, steps: int, max_step):
-        """Newton ascent of |G|^2 from (nu, u), one target per frame, kept only where it improves."""
-        two_pi_l = 2j * np.pi * self.l
-        pi_p = 1j * np.pi * self.p
+        """Newton ascent of |G|^2 from (nu, u), one target per frame, kept only where it improves.
+
+        Returns the refined (nu, u), G there and its phase vectors (a, b). A rejected step
+        leaves the state unchanged, so that frame stays put for the remaining steps.
+        """
         dn_max, du_max = max_step
+        d, a, b = self.derivatives(z, nu, u)
         for _ in range(steps):
-            a, b = self.phases(nu, u)
-            zb = z @ np.stack([b, b * two_pi_l, b * two_pi_l**2], -1)  # (F, N, 3)
-            g = np.einsum("fn,fnk->fk", a, zb)  # G, G_nu, G_nunu
-            gu = np.einsum("fn,fnk->fk", a * pi_p, zb[..., :2])  # G_u, G_unu
-            guu = np.einsum("fn,fn->f", a * pi_p**2, zb[..., 0])
-            G, Gn, Gnn = g[:, 0], g[:, 1], g[:, 2]
-            Gu, Gun = gu[:, 0], gu[:, 1]
+            G, Gn, Gnn = d[:, 0, 0], d[:, 0, 1], d[:, 0, 2]
+            Gu, Gun, Guu = d[:, 1, 0], d[:, 1, 1], d[:, 2, 0]
             cg = G.conj()
             grad_n = 2 * np.real(cg * Gn)
             grad_u = 2 * np.real(cg * Gu)
             h_nn = 2 * np.real(np.abs(Gn) ** 2 + cg * Gnn)
-            h_uu = 2 * np.real(np.abs(Gu) ** 2 + cg * guu)
+            h_uu = 2 * np.real(np.abs(Gu) ** 2 + cg * Guu)
             h_nu = 2 * np.real(Gn.conj() * Gu + cg * Gun)
             det = h_nn * h_uu - h_nu**2
             concave = (det > 0) & (h_nn < 0)
@@ -123,76 +185,82 @@ class _Model:
             step_n = np.where(concave, np.clip(step_n, -dn_max, dn_max), 0.0)
             step_u = np.where(concave, np.clip(step_u, -du_max, du_max), 0.0)
             nu_new, u_new = _wrap(nu + step_n, u + step_u)
-            better = np.abs(self.matched(z, nu_new, u_new)) > np.abs(G)
+            d_new, a_new, b_new = self.derivatives(z, nu_new, u_new)
+            better = np.abs(d_new[:, 0, 0]) > np.abs(G)
             nu = np.where(better, nu_new, nu)
             u = np.where(better, u_new, u)
-        return nu, u
+            d = np.where(better[:, None, None], d_new, d)
+            a = np.where(better[:, None], a_new, a)
+            b = np.where(better[:, None], b_new, b)
+        return nu, u, d[:, 0, 0], a, b
 
-    def atoms(self, nu, u, weight):
-        """K atoms per frame, conj(A_p) conj(B_l) weight_l, (F, K, N, L).
+    def residual(self, y, amp, a, b):
+        """y - sum_k amp_k h_k with h_k = conj(A_k) conj(B_k) s, (F, N, L); a (F, K, N), b (F, K, L)."""
+        return y - np.swapaxes(a.conj() * amp[..., None], 1, 2) @ (b.conj() * self.s[:, None, :])
 
-        ``weight`` is ``w = |s|^2`` for de-spread atoms and ``s`` for observation-domain ones.
+    def gram_factors(self, a, b, powers: int):
+        """Antenna and bin factors of atom inner products, each (powers, F, K, K).
+
+        ``ap[m, f, i, j] = sum_p p^m A_i conj(A_j)`` and ``bl[m, f, i, j] = sum_l l^m w_l B_i
+        conj(B_j)``; the Gram matrix is ``h_i^H h_j = ap[0] bl[0]``.
         """
-        a, b = self.phases(nu, u)
-        return a.conj()[..., :, None] * (b.conj() * weight[:, None, :])[..., None, :]
+        ah = np.swapaxes(a.conj(), 1, 2)
+        bh = np.swapaxes(b.conj(), 1, 2)
+        ap = np.stack([(a * self.p**m) @ ah for m in range(powers)])
+        bl = np.stack([(b * self.w[:, None, :] * self.l**m) @ bh for m in range(powers)])
+        return ap, bl
 
-    def joint_refine(self, y, spectrum, nu, u, amp, *, iterations: int):
+    def joint_refine(self, y, nu, u, amp, a, b, *, iterations: int):
         """Levenberg-Marquardt on all K targets at once: min ||y - sum_k a_k h_k(nu_k, u_k)||^2.
 
         The real parameters per target are (Re a, Im a, nu, u). Every Jacobian column is
         ``c p^mp l^ml h_k`` for small powers (mp, ml), so the normal matrix factors into
         antenna sums times frequency sums (O(K^2 (N + L)) per frame) and only the gradient
         touches the data. Converges quadratically where cyclic single-target passes crawl.
+
+        Returns the refined (nu, u, amp) and the residual power ``||r||^2`` per frame.
         """
         F, K = nu.shape
-        p, l = self.p, self.l
-        w = np.broadcast_to(self.w, (F, len(l)))
         mp = np.array([0, 0, 0, 1])  # columns: Re a, Im a, d/dnu, d/du
         ml = np.array([0, 0, 1, 0])
-
-        def residual(nu, u, amp):
-            a, b = self.phases(nu, u)
-            return y - np.einsum("fk,fkn,fkl->fnl", amp, a.conj(), b.conj() * spectrum[:, None, :])
-
-        r = residual(nu, u, amp)
-        cost = np.sum(np.abs(r) ** 2, axis=(1, 2))
+        s_conj = np.broadcast_to(self.s.conj(), (F, len(self.l)))[:, :, None]
+        r = self.residual(y, amp, a, b)
+        cost = _power(r)
         lam = np.full(F, 1e-3)
         eye = np.eye(4 * K)
         for _ in range(iterations):
-            a, b = self.phases(nu, u)  # (F, K, N), (F, K, L)
-            ap = np.stack([np.einsum("fkn,fjn->fkj", a * p**m, a.conj()) for m in range(3)])
-            bl = np.stack([np.einsum("fkl,fjl->fkj", b * (w * l**m)[:, None, :], b.conj()) for m in range(3)])
+            ap, bl = self.gram_factors(a, b, 3)
             gamma = np.stack([np.ones_like(amp), 1j * np.ones_like(amp), -2j * np.pi * amp, -1j * np.pi * amp], 1)
             prod = ap[mp[:, None] + mp[None, :]] * bl[ml[:, None] + ml[None, :]]  # (4, 4, F, K, K)
             gram = gamma.conj()[:, :, :, None, None] * np.transpose(prod, (2, 0, 3, 1, 4)) * gamma[:, None, None, :, :]
             normal = gram.real.reshape(F, 4 * K, 4 * K)
-            zr = spectrum.conj()[:, None, :] * r
-            t = zr @ np.concatenate([np.swapaxes(b, 1, 2), np.swapaxes(b * l, 1, 2)], axis=2)  # (F, N, 2K)
+            bt = np.swapaxes(b, 1, 2) * s_conj  # (F, L, K): conj(s_l) B_k[l]
+            t = r @ np.concatenate([bt, bt * self.l[:, None]], axis=2)  # (F, N, 2K)
             q00 = np.einsum("fkn,fnk->fk", a, t[..., :K])
             q01 = np.einsum("fkn,fnk->fk", a, t[..., K:])
-            q10 = np.einsum("fkn,fnk->fk", a * p, t[..., :K])
+            q10 = np.einsum("fkn,fnk->fk", a * self.p, t[..., :K])
             grad = np.real(gamma.conj() * np.stack([q00, q00, q01, q10], 1)).reshape(F, 4 * K)
             damped = normal + lam[:, None, None] * (np.diagonal(normal, axis1=1, axis2=2)[:, :, None] * eye)
             step = np.linalg.solve(damped, grad[..., None])[..., 0].reshape(F, 4, K)
             amp_new = amp + step[:, 0] + 1j * step[:, 1]
             nu_new, u_new = _wrap(nu + step[:, 2], u + step[:, 3])
-            r_new = residual(nu_new, u_new, amp_new)
-            cost_new = np.sum(np.abs(r_new) ** 2, axis=(1, 2))
+            a_new, b_new = self.phases(nu_new, u_new)
+            r_new = self.residual(y, amp_new, a_new, b_new)
+            cost_new = _power(r_new)
             ok = cost_new < cost
             nu, u = np.where(ok[:, None], nu_new, nu), np.where(ok[:, None], u_new, u)
             amp = np.where(ok[:, None], amp_new, amp)
+            a, b = np.where(ok[:, None, None], a_new, a), np.where(ok[:, None, None], b_new, b)
             r = np.where(ok[:, None, None], r_new, r)
             cost = np.where(ok, cost_new, cost)
             lam = np.where(ok, lam / 10, lam * 10)
-        return nu, u, amp, r
+        return nu, u, amp, cost
 
-    def gram(self, nu, u):
-        """Atom Gram matrix h_i^H h_j for K atoms per frame, (F, K, K)."""
-        dn = nu[:, :, None] - nu[:, None, :]
-        du = u[:, :, None] - u[:, None, :]
-        sp = np.exp(1j * np.pi * du[..., None] * self.p).sum(-1)
-        sl = (np.exp(2j * np.pi * dn[..., None] * self.l) * self.w[:, None, None, :]).sum(-1)
-        return sp * sl
+
+def _power(x) -> np.ndarray:
+    """sum |x|^2 over all but the first axis, for complex x (a dot product, no |x| array)."""
+    v = np.ascontiguousarray(x).view(float).reshape(x.shape[0], -1)
+    return np.einsum("fi,fi->f", v, v)
 
 
 def estimate(
@@ -259,6 +327,7 @@ def estimate(
         raise ValueError(f"grid (M_tau, M_theta) must be at least (L, N) = ({L}, {N}), got {(m_tau, m_theta)}")
     df = bandwidth_hz / L
 
+    y = y.astype(complex, copy=False)
     spectrum = code_spectrum(code)
     spectrum = spectrum if spectrum.ndim == 2 else spectrum[None]
     model = _Model(spectrum, N, L)
@@ -267,41 +336,54 @@ def estimate(
     nu = np.zeros((F, K))
     u = np.zeros((F, K))
     amp = np.zeros((F, K), dtype=complex)
+    a = np.zeros((F, K, N), dtype=complex)  # phase vectors of each target's current estimate
+    b = np.zeros((F, K, L), dtype=complex)
     max_step = (1.0 / m_tau, 2.0 / m_theta)  # one grid cell: stay in the peak's basin
     refine = method == "nomp"
 
     def refine_one(j: int):
         # Put target j back, re-fit it against everything else, take it out again.
-        zj = z + amp[:, j, None, None] * model.atom_z(nu[:, j], u[:, j])
-        nu[:, j], u[:, j] = model.newton(zj, nu[:, j], u[:, j], steps=newton_steps, max_step=max_step)
-        amp[:, j] = model.matched(zj, nu[:, j], u[:, j]) / model.norm
-        return zj - amp[:, j, None, None] * model.atom_z(nu[:, j], u[:, j])
+        zj = z + amp[:, j, None, None] * model.atom_z(a[:, j], b[:, j])
+        nu[:, j], u[:, j], g, a[:, j], b[:, j] = model.newton(
+            zj, nu[:, j], u[:, j], steps=newton_steps, max_step=max_step
+        )
+        amp[:, j] = g / model.norm
+        return zj - amp[:, j, None, None] * model.atom_z(a[:, j], b[:, j])
 
+    spec = _grid_spectrum(z, m_tau, m_theta, workers)
     for k in range(K):
-        spec = scipy.fft.fft2(z, s=(m_theta, m_tau), axes=(1, 2), workers=workers)
         flat = np.argmax(np.abs(spec).reshape(F, -1), axis=1)
         i_theta, i_tau = np.divmod(flat, m_tau)
         nu[:, k], u[:, k] = _grid_to_params(i_tau, i_theta, m_tau, m_theta)
         if refine:
-            nu[:, k], u[:, k] = model.newton(z, nu[:, k], u[:, k], steps=newton_steps, max_step=max_step)
-        amp[:, k] = model.matched(z, nu[:, k], u[:, k]) / model.norm
-        z = z - amp[:, k, None, None] * model.atom_z(nu[:, k], u[:, k])
-        if refine:
+            nu[:, k], u[:, k], g, a[:, k], b[:, k] = model.newton(
+                z, nu[:, k], u[:, k], steps=newton_steps, max_step=max_step
+            )
+        else:
+            a[:, k], b[:, k] = model.phases(nu[:, k], u[:, k])
+            g = model.matched(z, a[:, k], b[:, k])
+        amp[:, k] = g / model.norm
+        z = z - amp[:, k, None, None] * model.atom_z(a[:, k], b[:, k])
+        if k + 1 == K:
+            break
+        if refine and cyclic_rounds:
             for _ in range(cyclic_rounds):
                 for j in range(k + 1):
                     z = refine_one(j)
+            spec = _grid_spectrum(z, m_tau, m_theta, workers)
+        else:
+            _remove_atom(spec, amp[:, k], a[:, k], b[:, k].conj() * model.w)
 
     if refine and K > 0:
         # Joint least squares of all amplitudes given the refined (nu, u), then all at once.
-        a, b = model.phases(nu, u)
-        rhs = np.einsum("fkn,fnl,fkl->fk", a, z_full, b)
-        amp = np.linalg.solve(model.gram(nu, u), rhs[..., None])[..., 0]
-        nu, u, amp, r = model.joint_refine(y, spectrum, nu, u, amp, iterations=joint_iterations)
+        rhs = np.einsum("fkn,fnk->fk", a, z_full @ np.swapaxes(b, 1, 2))
+        ap, bl = model.gram_factors(a, b, 1)
+        amp = np.linalg.solve(ap[0] * bl[0], rhs[..., None])[..., 0]
+        nu, u, amp, power = model.joint_refine(y, nu, u, amp, a, b, iterations=joint_iterations)
     else:
-        # Residual in the observation domain: r = y - sum_k a_k h_k.
-        r = y - np.einsum("fk,fknl->fnl", amp, model.atoms(nu, u, spectrum))
+        power = _power(model.residual(y, amp, a, b))
     dof = max(N * L - 2 * K, 1)
-    noise_var = np.sum(np.abs(r) ** 2, axis=(1, 2)) / dof
+    noise_var = power / dof
 
     order = np.argsort(-np.abs(amp), axis=1, kind="stable")
     take = lambda x: np.take_along_axis(x, order, axis=1)  # noqa: E731
