@@ -23,6 +23,8 @@ as well as a fine one.
 
 from __future__ import annotations
 
+import os
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from typing import Literal
 
@@ -38,6 +40,9 @@ ESTIMATORS: tuple[str, ...] = ("fft", "nomp")
 #: Default (M_tau, M_theta) per estimator: the paper's fine grid; for nomp about 3x oversampled
 #: (L = 50, N = 10), which refines to the CRB as well as a fine grid does (README).
 DEFAULT_GRID: dict[str, tuple[int, int]] = {"fft": (256, 256), "nomp": (128, 32)}
+#: Frames processed together: a block's arrays (a few MB) stay in cache, and results do not
+#: depend on it (every step is per frame).
+FRAME_BLOCK = 128
 
 
 @dataclass(frozen=True)
@@ -67,6 +72,16 @@ def _grid_to_params(idx_tau, idx_theta, m_tau: int, m_theta: int):
     f = idx_theta / m_theta
     f = np.where(f >= 0.5, f - 1.0, f)
     return nu, -2.0 * f
+
+
+def _num_threads(workers: int | None, blocks: int) -> int:
+    """Threads for ``blocks`` blocks of frames: ``workers`` (negative counts back from the
+    number of CPUs, as in :mod:`scipy.fft`), None for all CPUs, never more than ``blocks``."""
+    cpus = os.cpu_count() or 1
+    n = cpus if workers is None else (int(workers) if workers >= 0 else cpus + 1 + int(workers))
+    if n < 1:
+        raise ValueError(f"workers must be a positive thread count or -1 .. -{cpus}, got {workers}")
+    return min(n, blocks)
 
 
 def _wrap(nu, u):
@@ -135,6 +150,8 @@ class _Model:
         self.p = np.arange(num_antennas, dtype=float)
         self.l = np.arange(num_bins, dtype=float)
         self.norm = num_antennas * self.w.sum(-1)  # ||h||^2, (F or 1,)
+        self._dl = (2j * np.pi * self.l[:, None]) ** np.arange(3)  # (L, 3)
+        self._dp = ((1j * np.pi * self.p[:, None]) ** np.arange(3)).T  # (3, N)
 
     def phases(self, nu, u):
         """A_p = exp(j pi p u), B_l = exp(j 2 pi l nu): shapes (..., N), (..., L)."""
@@ -155,10 +172,10 @@ class _Model:
         Returns ``d`` of shape (F, 3, 3) and the phase vectors ``a`` (F, N), ``b`` (F, L).
         """
         a, b = self.phases(nu, u)
-        jl = 2j * np.pi * self.l
-        jp = 1j * np.pi * self.p
-        zb = z @ np.stack([b, b * jl, b * jl**2], -1)  # (F, N, 3)
-        return np.stack([a, a * jp, a * jp**2], 1) @ zb, a, b
+        # Per-frame (batched) products: one big product over all frames would be faster
+        # alone, but OpenBLAS threads it, and its threads spin against ours on a busy machine.
+        zb = z @ (b[:, :, None] * self._dl)  # (F, N, 3)
+        return (a[:, None, :] * self._dp) @ zb, a, b
 
     def newton(self, z, nu, u, *, steps: int, max_step):
         """Newton ascent of |G|^2 from (nu, u), one target per frame, kept only where it improves.
@@ -204,11 +221,14 @@ class _Model:
         ``ap[m, f, i, j] = sum_p p^m A_i conj(A_j)`` and ``bl[m, f, i, j] = sum_l l^m w_l B_i
         conj(B_j)``; the Gram matrix is ``h_i^H h_j = ap[0] bl[0]``.
         """
-        ah = np.swapaxes(a.conj(), 1, 2)
-        bh = np.swapaxes(b.conj(), 1, 2)
-        ap = np.stack([(a * self.p**m) @ ah for m in range(powers)])
-        bl = np.stack([(b * self.w[:, None, :] * self.l**m) @ bh for m in range(powers)])
-        return ap, bl
+        F, K, N = a.shape
+        L = b.shape[-1]
+        m = np.arange(powers)[:, None]
+        # All powers in one batched product: (F, powers K, N) @ (F, N, K).
+        ap = (a[:, None] * (self.p**m)[:, None, :]).reshape(F, powers * K, N) @ np.swapaxes(a.conj(), 1, 2)
+        wl = self.w[:, None, None, :] * (self.l**m)[None, :, None, :]  # (F or 1, powers, 1, L)
+        bl = (b[:, None] * wl).reshape(F, powers * K, L) @ np.swapaxes(b.conj(), 1, 2)
+        return ap.reshape(F, powers, K, K).swapaxes(0, 1), bl.reshape(F, powers, K, K).swapaxes(0, 1)
 
     def joint_refine(self, y, nu, u, amp, a, b, *, iterations: int):
         """Levenberg-Marquardt on all K targets at once: min ||y - sum_k a_k h_k(nu_k, u_k)||^2.
@@ -301,7 +321,9 @@ def estimate(
         Levenberg-Marquardt iterations on all targets jointly once all K are detected
         (``nomp``); 0 keeps the cyclic estimates with a joint least-squares amplitude fit.
     workers : int, optional
-        Passed to :func:`scipy.fft.fft2`.
+        Threads over blocks of :data:`FRAME_BLOCK` frames (a single block passes it to
+        :mod:`scipy.fft` instead); negative values count back from the number of CPUs as in
+        :mod:`scipy.fft`. Default: all CPUs. Results do not depend on it.
 
     Returns
     -------
@@ -330,6 +352,45 @@ def estimate(
     y = y.astype(complex, copy=False)
     spectrum = code_spectrum(code)
     spectrum = spectrum if spectrum.ndim == 2 else spectrum[None]
+    opts = dict(num_targets=K, refine=method == "nomp", grid=(m_tau, m_theta), newton_steps=newton_steps,
+                cyclic_rounds=cyclic_rounds, joint_iterations=joint_iterations)
+    starts = range(0, F, FRAME_BLOCK)
+    threads = _num_threads(workers, len(starts))
+
+    def block(i: int):
+        codes = spectrum if len(spectrum) == 1 else spectrum[i : i + FRAME_BLOCK]
+        # With threads over blocks, each FFT runs on one thread.
+        return _sequential(y[i : i + FRAME_BLOCK], codes, fft_workers=1 if threads > 1 else workers, **opts)
+
+    # Blocks of frames whose working set stays in cache run faster than one pass over all
+    # F; numpy releases the GIL in its loops, so blocks run in parallel threads. Every step
+    # is per frame, so the results depend on neither the block size nor the thread count.
+    if threads > 1:
+        with ThreadPoolExecutor(threads) as pool:
+            parts = list(pool.map(block, starts))
+    else:
+        parts = [block(i) for i in starts]
+    nu, u, amp, power = (np.concatenate(x) for x in zip(*parts))
+    dof = max(N * L - 2 * K, 1)
+    order = np.argsort(-np.abs(amp), axis=1, kind="stable")
+    take = lambda x: np.take_along_axis(x, order, axis=1)  # noqa: E731
+    return Estimates(
+        delay_s=take(nu) / df,
+        doa_rad=np.arcsin(np.clip(take(u), -1.0, 1.0)),
+        amplitude=take(amp),
+        noise_var=power / dof,
+    )
+
+
+def _sequential(y, spectrum, *, num_targets, refine, grid, newton_steps, cyclic_rounds, joint_iterations,
+                fft_workers):
+    """Successive detection and cancellation on one block of frames.
+
+    Returns (nu, u, amp) of shape (F, K) in detection order and the residual power (F,).
+    """
+    F, N, L = y.shape
+    K = num_targets
+    m_tau, m_theta = grid
     model = _Model(spectrum, N, L)
     z_full = spectrum.conj()[:, None, :] * y  # de-spread data, eq. (20) matrix Y (transposed)
     z = z_full.copy()  # residual, de-spread
@@ -339,7 +400,6 @@ def estimate(
     a = np.zeros((F, K, N), dtype=complex)  # phase vectors of each target's current estimate
     b = np.zeros((F, K, L), dtype=complex)
     max_step = (1.0 / m_tau, 2.0 / m_theta)  # one grid cell: stay in the peak's basin
-    refine = method == "nomp"
 
     def refine_one(j: int):
         # Put target j back, re-fit it against everything else, take it out again.
@@ -350,7 +410,7 @@ def estimate(
         amp[:, j] = g / model.norm
         return zj - amp[:, j, None, None] * model.atom_z(a[:, j], b[:, j])
 
-    spec = _grid_spectrum(z, m_tau, m_theta, workers)
+    spec = _grid_spectrum(z, m_tau, m_theta, fft_workers)
     for k in range(K):
         flat = np.argmax(np.abs(spec).reshape(F, -1), axis=1)
         i_theta, i_tau = np.divmod(flat, m_tau)
@@ -370,7 +430,7 @@ def estimate(
             for _ in range(cyclic_rounds):
                 for j in range(k + 1):
                     z = refine_one(j)
-            spec = _grid_spectrum(z, m_tau, m_theta, workers)
+            spec = _grid_spectrum(z, m_tau, m_theta, fft_workers)
         else:
             _remove_atom(spec, amp[:, k], a[:, k], b[:, k].conj() * model.w)
 
@@ -379,18 +439,5 @@ def estimate(
         rhs = np.einsum("fkn,fnk->fk", a, z_full @ np.swapaxes(b, 1, 2))
         ap, bl = model.gram_factors(a, b, 1)
         amp = np.linalg.solve(ap[0] * bl[0], rhs[..., None])[..., 0]
-        nu, u, amp, power = model.joint_refine(y, nu, u, amp, a, b, iterations=joint_iterations)
-    else:
-        power = _power(model.residual(y, amp, a, b))
-    dof = max(N * L - 2 * K, 1)
-    noise_var = power / dof
-
-    order = np.argsort(-np.abs(amp), axis=1, kind="stable")
-    take = lambda x: np.take_along_axis(x, order, axis=1)  # noqa: E731
-    return Estimates(
-        delay_s=take(nu) / df,
-        doa_rad=np.arcsin(np.clip(take(u), -1.0, 1.0)),
-        amplitude=take(amp),
-        noise_var=noise_var,
-    )
-
+        return model.joint_refine(y, nu, u, amp, a, b, iterations=joint_iterations)
+    return nu, u, amp, _power(model.residual(y, amp, a, b))
