@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from harness.localize.associate import associate, pair_cost
+from harness.localize.associate import _linear_sum_assignment, associate, pair_cost
 
 
 def _total(cost, match):
@@ -43,6 +43,17 @@ def test_hungarian_equals_exhaustive(K, rng):
     h = associate(mono, bi, method="hungarian")
     e = associate(mono, bi, method="exhaustive")
     np.testing.assert_allclose(_total(cost, h), _total(cost, e), rtol=1e-12)
+
+
+@pytest.mark.parametrize("kr, kc", [(1, 1), (3, 3), (4, 4), (5, 5), (2, 5), (5, 3), (6, 6)])
+def test_scipy_path_equals_exhaustive(kr, kc, rng):
+    # hungarian enumerates small cases itself; the per-frame scipy path must agree on them too.
+    F = 30
+    mono = rng.uniform(-10, 10, (F, kr, 2))
+    bi = rng.uniform(-10, 10, (F, kc, 2))
+    cost = pair_cost(mono, bi)
+    e = associate(mono, bi, method="exhaustive")
+    np.testing.assert_allclose(_total(cost, _linear_sum_assignment(cost)), _total(cost, e), rtol=1e-12)
 
 
 @pytest.mark.parametrize("kr, kc", [(2, 4), (4, 2)])
