@@ -1,0 +1,55 @@
+"""The batched localizer equals the same localizer called frame by frame."""
+
+import numpy as np
+import pytest
+
+from harness.localize.estimate import FRAME_BLOCK
+from harness.localize.pipeline import PAPER_OPTIONS, LocalizerOptions, localize
+from harness.paper import PaperSetup, paper_codes, simulate_trials
+
+SETUP = PaperSetup()
+SNRS_DB = (0.0, 10.0, 20.0, 30.0)
+# Every step of the localizer is computed per frame, so batching may change only rounding.
+# 1e-9 m is six orders of magnitude below the smallest CRB standard deviation here (about
+# 1 mm, cooperative at 30 dB) and far above double-precision rounding of ~50 m locations.
+ATOL_M = 1e-9
+
+
+def _batch(frames_per_snr: int, seed: int):
+    """Paper-setup trials at several SNRs in one batch, more frames than one block."""
+    rng = np.random.default_rng(seed)
+    codes = paper_codes(seed)
+    trials = [simulate_trials(SETUP, snr, frames_per_snr, rng, codes) for snr in SNRS_DB]
+    return np.concatenate([t.y_mono for t in trials]), np.concatenate([t.y_bi for t in trials]), codes
+
+
+def _localize(y_mono, y_bi, codes, options):
+    return localize(
+        y_mono, y_bi, code_mono=codes[0], code_bi=codes[1], bandwidth_hz=SETUP.waveform.bandwidth_hz,
+        radar_xy=SETUP.radar_xy, coop_xy=SETUP.coop_xy, broadside_rad=SETUP.broadside_rad, num_mono=4, num_bi=4,
+        options=options,
+    )
+
+
+@pytest.mark.parametrize("options", [LocalizerOptions(), PAPER_OPTIONS], ids=["default", "paper"])
+def test_batched_equals_per_frame(options):
+    frames_per_snr = FRAME_BLOCK // len(SNRS_DB) + 3  # two blocks, the second one partial
+    y_mono, y_bi, codes = _batch(frames_per_snr, seed=21)
+    F = y_mono.shape[0]
+    assert F > FRAME_BLOCK
+    batched = _localize(y_mono, y_bi, codes, options)
+    single = [_localize(y_mono[f : f + 1], y_bi[f : f + 1], codes, options) for f in range(F)]
+    np.testing.assert_array_equal(batched.match, np.concatenate([s.match for s in single]))
+    for name in ("mono_xy", "bi_xy", "coop_xy"):
+        per_frame = np.concatenate([getattr(s, name) for s in single])
+        np.testing.assert_allclose(getattr(batched, name), per_frame, rtol=0, atol=ATOL_M, err_msg=name)
+    amp = np.concatenate([s.mono.amplitude for s in single])
+    np.testing.assert_allclose(batched.mono.amplitude, amp, rtol=1e-9, atol=0)
+
+
+def test_thread_count_does_not_change_results():
+    y_mono, y_bi, codes = _batch(2 * FRAME_BLOCK // len(SNRS_DB) + 1, seed=22)  # three blocks
+    one = _localize(y_mono, y_bi, codes, LocalizerOptions(workers=1))
+    two = _localize(y_mono, y_bi, codes, LocalizerOptions(workers=2))
+    np.testing.assert_array_equal(one.match, two.match)
+    np.testing.assert_array_equal(one.coop_xy, two.coop_xy)
