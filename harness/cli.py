@@ -1,4 +1,4 @@
-"""Command line: ``harness paper | localize`` (``main(argv=None)``, registered as ``harness``)."""
+"""Command line: ``harness paper | localize | bench`` (``main(argv=None)``, registered as ``harness``)."""
 
 from __future__ import annotations
 
@@ -40,6 +40,23 @@ def _cmd_localize(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_bench(args: argparse.Namespace) -> int:
+    from harness.bench import format_table, run_bench, write_records
+
+    try:
+        records = run_bench(
+            frames_paper=args.frames_paper, frames_single=args.frames_single, frames_batched=args.frames,
+            frames_large=args.frames_large, large_k=tuple(args.large_k), repeats=args.repeats,
+            snr_r_db=args.snr_r, seed=args.seed, workers=args.workers,
+            progress=lambda r: print(f"bench: {r.method} K={r.K}: {r.frames_per_s:.0f} frames/s", file=sys.stderr),
+        )
+    except ValueError as exc:
+        raise UserError(str(exc)) from None
+    print(format_table(records))
+    write_records(records, json_path=args.json, csv_path=args.csv)
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     from harness.localize.associate import ASSOCIATIONS
     from harness.localize.estimate import ESTIMATORS
@@ -69,6 +86,22 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--fusion", choices=tuple(FUSIONS), default="covariance",
                    help="default covariance; 'amplitude' is the paper's eq. (29)")
     p.set_defaults(func=_cmd_localize)
+
+    p = sub.add_parser("bench", help="cooperative frames/s, MSE and peak memory of the paper, default and batched localizers")
+    p.add_argument("--frames", type=int, default=2000, help="frames of the batched run at K = 4 (default 2000)")
+    p.add_argument("--frames-single", type=int, default=200,
+                   help="frames of the default localizer frame by frame (default 200)")
+    p.add_argument("--frames-paper", type=int, default=100, help="frames of the paper's method frame by frame (default 100)")
+    p.add_argument("--frames-large", type=int, default=500, help="frames of each batched run at --large-k (default 500)")
+    p.add_argument("--large-k", type=int, nargs="*", default=[10, 20], metavar="K",
+                   help="target counts beyond the paper's four, batched (default 10 20)")
+    p.add_argument("--repeats", type=int, default=5, help="timings per measurement, median kept (default 5)")
+    p.add_argument("--snr-r", type=float, default=20.0, metavar="DB", help="mono-static SNR in dB (default 20)")
+    p.add_argument("--seed", type=int, default=0, help="root random seed (default 0)")
+    p.add_argument("--workers", type=int, default=None, help="threads of the batched localizer (default: all CPUs)")
+    p.add_argument("--json", default=None, metavar="FILE", help="write the table as a JSON list of records")
+    p.add_argument("--csv", default=None, metavar="FILE", help="write the table as CSV")
+    p.set_defaults(func=_cmd_bench)
     return parser
 
 

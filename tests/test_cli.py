@@ -108,3 +108,25 @@ def test_paper_bad_grid(tmp_path, capsys):
     assert main(["paper", "--grid", "10", "10", "--out", str(tmp_path / "p")]) == 2
     assert "--grid" in capsys.readouterr().err
     assert not (tmp_path / "p" / "fig2.png").exists()
+
+
+def test_bench_tiny_run_writes_records(tmp_path, capsys):
+    # Schema only: no test asserts a speed (timings belong in the benchmark itself).
+    out, csv = tmp_path / "bench.json", tmp_path / "bench.csv"
+    argv = ["bench", "--frames", "6", "--frames-single", "2", "--frames-paper", "2", "--frames-large", "3",
+            "--large-k", "6", "--repeats", "1", "--json", str(out), "--csv", str(csv)]
+    assert main(argv) == 0
+    import json
+
+    records = json.loads(out.read_text())
+    assert [(r["method"], r["K"]) for r in records] == [("paper", 4), ("default", 4), ("batched", 4), ("batched", 6)]
+    for r in records:
+        assert {"method", "K", "frames_per_s", "mse_m2", "peak_rss_mb"} <= set(r)
+        assert r["frames_per_s"] > 0 and r["peak_rss_mb"] > 0 and np.isfinite(r["mse_m2"]) and r["mse_m2"] >= 0
+    assert list(pd.read_csv(csv).method) == [r["method"] for r in records]
+    assert "batched / paper" in capsys.readouterr().out
+
+
+def test_bench_bad_count(capsys):
+    assert main(["bench", "--repeats", "0"]) == 2
+    assert "repeats" in capsys.readouterr().err

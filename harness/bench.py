@@ -1,0 +1,207 @@
+"""``harness bench``: cooperative frames per second, MSE and peak memory of the localizers.
+
+At the paper's setup (K = 4, N = 10, L = 50, SNR_c = 30 dB) one run measures
+
+- ``paper``: the paper's method (:data:`PAPER_OPTIONS`, FFT 256 x 256) called frame by frame,
+- ``default``: the default localizer called frame by frame (F = 1 per call),
+- ``batched``: the default localizer on all frames in one call,
+
+and the batched default for more targets (random, well separated, in the 50 m field of
+view, drawn from the seed). A cooperative frame is one mono-static and one bi-static
+observation localized, associated and fused. Each timing is repeated and the median kept,
+since the machine may be shared; every repeat computes the same estimates.
+
+Memory: ``peak_rss_mb`` is the process's resident high-water mark
+(``resource.getrusage(RUSAGE_SELF).ru_maxrss``) after the measurement, so it only grows
+through the run (the measurements run in table order); ``peak_traced_mb`` is the peak of
+memory allocated during one run of that measurement alone (:mod:`tracemalloc`, which sees
+numpy's buffers), a per-measurement figure.
+"""
+
+from __future__ import annotations
+
+import json
+import resource
+import sys
+import time
+import tracemalloc
+from dataclasses import asdict, dataclass
+
+import numpy as np
+
+from harness.localize.pipeline import PAPER_OPTIONS, LocalizerOptions, localize
+from harness.metrics import match_to_truth
+from harness.paper import PaperSetup, paper_codes, simulate_trials
+
+__all__ = ["BenchRecord", "run_bench", "random_targets"]
+
+
+@dataclass(frozen=True)
+class BenchRecord:
+    """One row of the bench table."""
+
+    method: str  # "paper", "default" or "batched"
+    K: int
+    frames: int
+    frames_per_s: float  # cooperative frames per second, median over repeats
+    mse_m2: float  # cooperative location MSE, mean over targets
+    peak_rss_mb: float
+    peak_traced_mb: float
+
+
+def random_targets(rng: np.random.Generator, num: int, *, min_sep_m: float = 5.0, setup: PaperSetup = PaperSetup()):
+    """``num`` targets in front of the radar, 5-45 m away and within +-60 deg, pairwise >= ``min_sep_m``.
+
+    45 m keeps both delays unambiguous (mono range 50 m; bi-static excess path < 100 m with
+    the transmitter 30 m away); 60 deg keeps them off the array's endfire.
+
+    Returns
+    -------
+    ndarray, shape (num, 2)
+        World coordinates in metres.
+    """
+    radar = np.asarray(setup.radar_xy, float)
+    pts = np.empty((0, 2))
+    while len(pts) < num:
+        rng_m = rng.uniform(5.0, 45.0)
+        phi = setup.broadside_rad + rng.uniform(-np.pi / 3, np.pi / 3)
+        p = radar + rng_m * np.array([np.cos(phi), np.sin(phi)])
+        if len(pts) == 0 or np.min(np.linalg.norm(pts - p, axis=1)) >= min_sep_m:
+            pts = np.vstack([pts, p])
+    return pts
+
+
+def _scene(num_targets: int, seed: int) -> PaperSetup:
+    if num_targets == len(PaperSetup().targets_xy):
+        return PaperSetup()
+    rng = np.random.default_rng(np.random.SeedSequence([seed, num_targets]))
+    targets = random_targets(rng, num_targets)
+    return PaperSetup(
+        targets_xy=tuple(map(tuple, targets)), amplitude_ratios=tuple(np.linspace(1.0, 0.4, num_targets))
+    )
+
+
+def _run(setup: PaperSetup, tr, options: LocalizerOptions, *, per_frame: bool, frames: int):
+    K = len(setup.targets_xy)
+    kw = dict(
+        code_mono=tr.code_mono, code_bi=tr.code_bi, bandwidth_hz=setup.waveform.bandwidth_hz,
+        radar_xy=setup.radar_xy, coop_xy=setup.coop_xy, broadside_rad=setup.broadside_rad,
+        num_mono=K, num_bi=K, options=options,
+    )
+    if not per_frame:
+        return localize(tr.y_mono[:frames], tr.y_bi[:frames], **kw).coop_xy
+    return np.concatenate([localize(tr.y_mono[f : f + 1], tr.y_bi[f : f + 1], **kw).coop_xy for f in range(frames)])
+
+
+def _measure(method, setup, tr, options, *, per_frame, frames, repeats) -> BenchRecord:
+    run = lambda n: _run(setup, tr, options, per_frame=per_frame, frames=n)  # noqa: E731
+    run(1)  # warm up caches and FFT plans outside the timing
+    times, xy = [], None
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        xy = run(frames)
+        times.append(time.perf_counter() - t0)
+    K = len(setup.targets_xy)
+    _, sq = match_to_truth(xy, np.broadcast_to(setup.targets, (frames, K, 2)))
+    tracemalloc.start()
+    run(min(frames, 10) if per_frame else frames)  # per frame, the peak is that of one frame
+    _, traced = tracemalloc.get_traced_memory()
+    tracemalloc.stop()
+    # ru_maxrss is in KiB on Linux (bytes on macOS).
+    rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / (2**20 if sys.platform == "darwin" else 2**10)
+    return BenchRecord(method, K, frames, frames / float(np.median(times)), float(np.nanmean(np.nanmean(sq, 0))),
+                       rss, traced / 2**20)
+
+
+def run_bench(
+    *,
+    frames_paper: int = 100,
+    frames_single: int = 200,
+    frames_batched: int = 2000,
+    frames_large: int = 500,
+    large_k: tuple[int, ...] = (10, 20),
+    repeats: int = 5,
+    snr_r_db: float = 20.0,
+    seed: int = 0,
+    workers: int | None = None,
+    progress=None,
+) -> list[BenchRecord]:
+    """Measure the bench table (see the module docstring).
+
+    Parameters
+    ----------
+    frames_paper, frames_single, frames_batched : int
+        Frames of the ``paper`` and ``default`` frame-by-frame runs and of the ``batched``
+        run at K = 4; the frame-by-frame runs use the first frames of the batched set.
+    frames_large : int
+        Frames of each batched run at ``large_k`` targets.
+    large_k : tuple of int
+        Target counts beyond the paper's four.
+    repeats : int
+        Timings per measurement; the median is reported.
+    snr_r_db : float
+        Mono-static SNR (eq. 30) of the strongest target, dB; SNR_c is the paper's 30 dB.
+    seed : int
+        Root of the codes, scenes, phases and noise.
+    workers : int, optional
+        Threads of the batched localizer (:class:`LocalizerOptions`); default all CPUs.
+    progress : callable, optional
+        Called with each record as it is measured.
+    """
+    for name, value in (("frames_paper", frames_paper), ("frames_single", frames_single),
+                        ("frames_batched", frames_batched), ("frames_large", frames_large), ("repeats", repeats)):
+        if int(value) != value or value < 1:
+            raise ValueError(f"{name} must be a positive integer, got {value}")
+    default = LocalizerOptions(workers=workers)
+    codes = paper_codes(seed)
+    sims = np.random.SeedSequence([seed, 1]).spawn(1 + len(large_k))
+    setup = _scene(4, seed)
+    tr = simulate_trials(setup, snr_r_db, max(frames_paper, frames_single, frames_batched),
+                         np.random.default_rng(sims[0]), codes)
+    plan = [
+        ("paper", setup, tr, PAPER_OPTIONS, True, frames_paper),
+        ("default", setup, tr, default, True, frames_single),
+        ("batched", setup, tr, default, False, frames_batched),
+    ]
+    records = []
+    for method, setup_k, tr_k, options, per_frame, frames in plan:
+        records.append(_measure(method, setup_k, tr_k, options, per_frame=per_frame, frames=frames, repeats=repeats))
+        if progress is not None:
+            progress(records[-1])
+    for k, ss in zip(large_k, sims[1:]):
+        setup_k = _scene(k, seed)
+        tr_k = simulate_trials(setup_k, snr_r_db, frames_large, np.random.default_rng(ss), codes)
+        records.append(_measure("batched", setup_k, tr_k, default, per_frame=False, frames=frames_large,
+                                repeats=repeats))
+        if progress is not None:
+            progress(records[-1])
+    return records
+
+
+def format_table(records: list[BenchRecord]) -> str:
+    """The bench table as text, with the batched / paper speed ratio at K = 4."""
+    lines = [f"{'method':8s} {'K':>3s} {'frames':>7s} {'coop frames/s':>14s} {'MSE m^2':>10s} "
+             f"{'peak RSS MB':>12s} {'traced MB':>10s}"]
+    for r in records:
+        lines.append(f"{r.method:8s} {r.K:3d} {r.frames:7d} {r.frames_per_s:14.1f} {r.mse_m2:10.3g} "
+                     f"{r.peak_rss_mb:12.1f} {r.peak_traced_mb:10.1f}")
+    fps = {(r.method, r.K): r.frames_per_s for r in records}
+    if ("paper", 4) in fps and ("batched", 4) in fps:
+        lines.append(f"batched / paper (K = 4): {fps[('batched', 4)] / fps[('paper', 4)]:.1f}x; "
+                     f"batched / default frame by frame: {fps[('batched', 4)] / fps[('default', 4)]:.1f}x")
+    return "\n".join(lines)
+
+
+def write_records(records: list[BenchRecord], *, json_path=None, csv_path=None) -> None:
+    """Write the records as a JSON list of objects and/or a CSV table (atomically)."""
+    from harness.io.atomic import atomic_path
+
+    rows = [asdict(r) for r in records]
+    if json_path is not None:
+        with atomic_path(json_path) as tmp:
+            tmp.write_text(json.dumps(rows, indent=2) + "\n")
+    if csv_path is not None:
+        import pandas as pd
+
+        with atomic_path(csv_path) as tmp:
+            pd.DataFrame(rows).to_csv(tmp, index=False, float_format="%.6g")
