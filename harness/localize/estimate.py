@@ -416,15 +416,17 @@ def _sequential(y, spectrum, *, num_targets, refine, grid, newton_steps, joint_i
             a[:, k], b[:, k] = model.phases(nu[:, k], u[:, k])
             g = model.matched(z, a[:, k], b[:, k])
         amp[:, k] = g / model.norm
-        if not refine:
+        n = k + 1
+        # The first detection alone is already the ML fit of one target (Newton on y itself):
+        # nothing to re-fit until there are two.
+        if not refine or (n == 1 and K > 1):
             z = z - amp[:, k, None, None] * model.atom_z(a[:, k], b[:, k])
-            if k + 1 < K:
+            if n < K:
                 _remove_atom(spec, amp[:, k], a[:, k], b[:, k].conj() * model.w)
             continue
         # Re-fit every target found so far against the others before looking for the next:
         # a strong target biased by an undetected neighbour would otherwise leave a residual
         # peak stronger than a weak target (NOMP's cyclic step, done jointly).
-        n = k + 1
         n_iter = joint_iterations + (final_iterations if n == K else 0)
         nu[:, :n], u[:, :n], amp[:, :n], power = model.joint_refine(
             y, nu[:, :n], u[:, :n], amp[:, :n], a[:, :n], b[:, :n], iterations=n_iter
