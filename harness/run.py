@@ -37,7 +37,8 @@ import pandas as pd
 from harness.config import Scenario
 from harness.frames import FrameBatch, choose_egos, concatenate_frames, make_frames, required_context_range_m
 from harness.io.results import FRAME_COLUMNS, TARGET_COLUMNS, CsvStream, summarize, timeseries, write_json
-from harness.localize.pipeline import LocalizerOptions, localize
+from harness.localize.estimate import Estimates, estimate
+from harness.localize.pipeline import LocalizerOptions, combine
 from harness.metrics import match_to_truth
 from harness.radar.signal import observe
 from harness.radar.waveform import random_code
@@ -111,48 +112,69 @@ def localize_frames(batch: FrameBatch, *, scenario: Scenario, options: Localizer
         codes = random_code(code_rng, L, size=(F, 2))
         noise = noise_rng.standard_normal((F, 2, N, L, 2)).view(complex)[..., 0]
         noise *= np.sqrt(batch.noise_var / 2.0)
-    pieces = []  # (frame index, method index, slot, columns...)
+    # Each system is estimated in groups of equal target count (its own K), which gives far
+    # fewer, larger batches than grouping by the pair of counts; the pairs meet in combine().
+    systems = (("mono", 0, batch.visible_mono, batch.delay_mono_s, batch.amp_mono),
+               ("bi", 1, batch.visible_bi, batch.delay_bi_s, batch.amp_bi))
+    est = {}
+    for name, col, vis, delay, amp in systems:
+        counts = vis.sum(1)
+        kmax = int(counts.max(initial=0))
+        d = np.zeros((F, kmax))
+        th = np.zeros((F, kmax))
+        a = np.zeros((F, kmax), complex)
+        nv = np.zeros(F)
+        for k in np.unique(counts):
+            idx = np.flatnonzero(counts == k)
+            if k == 0:
+                continue
+            with profile("radar"):
+                _, (tau_k, th_k, amp_k) = _compact(vis[idx], k, delay[idx], batch.doa_rad[idx], amp[idx])
+                y = observe(tau_k, th_k, amp_k, codes[idx, col], bandwidth_hz=bw, num_antennas=N, noise_var=0.0,
+                            rng=noise_rng) + noise[idx, col]
+            with profile("localization"):
+                e = estimate(y, codes[idx, col], bandwidth_hz=bw, num_targets=int(k), method=options.estimator,
+                             grid=options.grid, workers=options.workers)
+            d[idx, :k], th[idx, :k], a[idx, :k], nv[idx] = e.delay_s, e.doa_rad, e.amplitude, e.noise_var
+        est[name] = (counts, d, th, a, nv)
+
+    pieces = []  # (frame index, method index, slot, est_xy, err)
     for (kr, kc), idx in batch.groups_by_counts().items():
         if kr == 0 and kc == 0:
             continue
         b = batch.select(idx)
-        n = idx.size
-        vis_r, vis_c = b.visible_mono, b.visible_bi
-        with profile("radar"):
-            order_r, (tau_r, th_r, amp_r) = _compact(vis_r, kr, b.delay_mono_s, b.doa_rad, b.amp_mono)
-            order_c, (tau_c, th_c, amp_c) = _compact(vis_c, kc, b.delay_bi_s, b.doa_rad, b.amp_bi)
-            common = dict(bandwidth_hz=bw, num_antennas=N, noise_var=0.0, rng=noise_rng)
-            y_r = observe(tau_r, th_r, amp_r, codes[idx, 0], **common) + noise[idx, 0]
-            y_c = observe(tau_c, th_c, amp_c, codes[idx, 1], **common) + noise[idx, 1]
         with profile("localization"):
+            part = {name: Estimates(d[idx, :k], th[idx, :k], a[idx, :k], nv[idx])
+                    for name, k in (("mono", kr), ("bi", kc)) for (_, d, th, a, nv) in [est[name]]}
             coop_xy = np.where(np.isfinite(b.coop_xy_m), b.coop_xy_m, b.ego_xy_m)  # unused when kc = 0
-            loc = localize(
-                y_r, y_c, code_mono=codes[idx, 0], code_bi=codes[idx, 1], bandwidth_hz=bw,
-                radar_xy=b.ego_xy_m, coop_xy=coop_xy, broadside_rad=b.ego_heading_rad,
-                num_mono=kr, num_bi=kc, options=options,
+            loc = combine(
+                part["mono"], part["bi"], radar_xy=b.ego_xy_m, coop_xy=coop_xy, broadside_rad=b.ego_heading_rad,
+                code_mono=codes[idx, 0], code_bi=codes[idx, 1], bandwidth_hz=bw, num_antennas=N,
+                association=options.association, fusion=options.fusion,
             )
-            # coop sees the union of both systems' views (mono's view lies inside bi's).
-            k_u = max(kr, kc)
-            union = vis_r | vis_c
-            outputs = [("mono", vis_r, kr, loc.mono_xy), ("bi", vis_c, kc, loc.bi_xy)]
+            outputs = [("mono", b.visible_mono, loc.mono_xy), ("bi", b.visible_bi, loc.bi_xy)]
             if kc > 0:
-                outputs.append(("coop", union, k_u, loc.coop_xy))
-            for m, (method, vis, k, est) in enumerate(outputs):
-                if k == 0 or not np.all(vis.sum(1) == k):
-                    continue
-                slots, (truth,) = _compact(vis, k, b.target_xy_m)
-                match, sq = match_to_truth(est, truth)
-                est_xy = np.take_along_axis(est, np.maximum(match, 0)[..., None], axis=1)
-                est_xy = np.where((match >= 0)[..., None], est_xy, np.nan)
-                pieces.append((np.repeat(idx, k), np.full(n * k, METHODS.index(method)), slots.ravel(),
-                               idx[:, None].repeat(k, 1), slots, est_xy, np.sqrt(sq)))
+                # coop reports every target either system sees
+                outputs.append(("coop", b.visible_mono | b.visible_bi, loc.coop_xy))
+            for method, vis, est_xy_all in outputs:
+                n_true = vis.sum(1)
+                for k in np.unique(n_true):
+                    if k == 0:
+                        continue
+                    rows = np.flatnonzero(n_true == k)
+                    slots, (truth,) = _compact(vis[rows], k, b.target_xy_m[rows])
+                    match, sq = match_to_truth(est_xy_all[rows], truth)
+                    est_xy = np.take_along_axis(est_xy_all[rows], np.maximum(match, 0)[..., None], axis=1)
+                    est_xy = np.where((match >= 0)[..., None], est_xy, np.nan)
+                    pieces.append((np.repeat(idx[rows], k), np.full(rows.size * k, METHODS.index(method)),
+                                   slots.ravel(), est_xy.reshape(-1, 2), np.sqrt(sq).ravel()))
     if not pieces:
         return {c: np.empty(0) for c in TARGET_COLUMNS}
     frame = np.concatenate([p[0] for p in pieces])
     meth = np.concatenate([p[1] for p in pieces])
     slot = np.concatenate([p[2] for p in pieces])
-    est_xy = np.concatenate([p[5].reshape(-1, 2) for p in pieces])
-    err = np.concatenate([p[6].ravel() for p in pieces])
+    est_xy = np.concatenate([p[3] for p in pieces])
+    err = np.concatenate([p[4] for p in pieces])
     order = np.lexsort((slot, meth, frame))
     frame, meth, slot, est_xy, err = frame[order], meth[order], slot[order], est_xy[order], err[order]
     true_xy = batch.target_xy_m[frame, slot]
