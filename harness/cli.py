@@ -1,8 +1,9 @@
-"""Command line: ``harness run | paper | localize`` (``main(argv=None)``, registered as ``harness``)."""
+"""Command line: ``harness run | batch | paper | localize`` (``main(argv=None)``, registered as ``harness``)."""
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import sys
 from pathlib import Path
 
@@ -44,6 +45,50 @@ def _cmd_run(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_batch(args: argparse.Namespace) -> int:
+    import os
+
+    from harness.batch import aggregate, batch_table, dask_client, parse_seeds, plan_batch, run_batch
+    from harness.io.atomic import atomic_path
+
+    if args.scheduler and args.executor != "dask":
+        raise UserError("--scheduler needs --executor dask")
+    if args.scheduler and args.workers is not None:
+        raise UserError("--workers does not apply to a running Dask scheduler (its workers are given)")
+    workers = args.workers if args.workers is not None else len(os.sched_getaffinity(0))
+    if workers < 1:
+        raise UserError(f"--workers must be >= 1, got {workers}")
+    if not args.time_bin > 0:
+        raise UserError(f"--time-bin must be positive, got {args.time_bin:g}")
+    seeds = parse_seeds(args.seeds) if args.seeds is not None else None
+    out = Path(args.out)
+    # every configuration is checked (and the cluster too) before anything is written
+    jobs = plan_batch(args.scenarios, out=out, seeds=seeds, overrides=list(args.set or []))
+    with contextlib.ExitStack() as stack:
+        client = (stack.enter_context(dask_client(args.scheduler, workers=workers))
+                  if args.executor == "dask" else None)
+        where = (f"Dask scheduler {client.scheduler.address}" if client is not None
+                 else f"{workers} local process{'es' if workers > 1 else ''}")
+        print(f"{len(jobs)} runs on {where}; out {out}/", file=sys.stderr)
+        out.mkdir(parents=True, exist_ok=True)
+        results = run_batch(jobs, executor=args.executor, workers=workers, client=client,
+                            time_bin_s=args.time_bin, progress=not args.quiet)
+    table = batch_table(jobs, results, out=out)
+    with atomic_path(out / "batch_summary.csv") as tmp:
+        table.to_csv(tmp, index=False, float_format="%.6g")
+    counts = {s: sum(r["status"] == s for r in results) for s in ("done", "skipped", "failed")}
+    agg = aggregate(table)
+    if len(agg):
+        print("\nacross seeds: mean and 95% t-interval")
+        print(agg.to_string(index=False, float_format=lambda v: f"{v:.4g}", na_rep="-"))
+    for job, res in zip(jobs, results):
+        if res["status"] == "failed":
+            print(f"failed: {job.run_dir.relative_to(out.resolve())}: {res['error']}", file=sys.stderr)
+    print(f"{counts['done']} done, {counts['skipped']} skipped (already complete), {counts['failed']} failed; "
+          f"wrote {out}/batch_summary.csv")
+    return 1 if counts["failed"] else 0
+
+
 def _cmd_paper(args: argparse.Namespace) -> int:
     from harness.paper import run_paper
 
@@ -82,6 +127,24 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--time-bin", type=float, default=10.0, help="timeseries.csv bin width in s (default 10)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=_cmd_run)
+
+    p = sub.add_parser("batch", help="scenarios x seeds x overrides as independent, resumable runs "
+                                     "(local processes or a Dask cluster)")
+    p.add_argument("scenarios", nargs="+", metavar="SCENARIO.yaml")
+    p.add_argument("--seeds", default=None, metavar="SEEDS",
+                   help="seeds as 1-20 or 1,3,5 (default: each scenario's simulation.seed)")
+    p.add_argument("--set", action="append", metavar="KEY=VALUE",
+                   help="override a scenario field; a YAML list sweeps it, e.g. pairing.comm_range_m=[50,100] "
+                        "(repeatable)")
+    p.add_argument("--workers", type=int, default=None,
+                   help="runs at a time: local processes or LocalCluster workers (default: CPUs)")
+    p.add_argument("--executor", choices=("local", "dask"), default="local", help="default local")
+    p.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                   help="Dask scheduler, e.g. tcp://host:8786 (default with --executor dask: a local cluster)")
+    p.add_argument("--out", default="results/batch", help="batch folder (default results/batch)")
+    p.add_argument("--time-bin", type=float, default=10.0, help="timeseries.csv bin width in s (default 10)")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(func=_cmd_batch)
 
     p = sub.add_parser("paper", help="reproduce the paper's Section IV (Fig. 2 and Fig. 3)")
     p.add_argument("--trials", type=int, default=200, help="independent trials per SNR point (default 200)")
