@@ -539,10 +539,14 @@ def run_batch(jobs: Sequence[RunJob], *, executor: Literal["local", "dask"] = "l
             if workers < 1:
                 raise ValueError(f"workers must be >= 1, got {workers}")
             # Threads suffice: each run is its own child process (see execute_run).
-            with concurrent.futures.ThreadPoolExecutor(max_workers=workers) as pool:
+            pool = concurrent.futures.ThreadPoolExecutor(max_workers=workers)
+            try:
                 futures = {pool.submit(execute_run, t): i for i, t in enumerate(tasks)}
                 for fut in concurrent.futures.as_completed(futures):
                     done(futures[fut], fut.result())
+            finally:
+                # on Ctrl-C start no further run (the running ones get the terminal's SIGINT too)
+                pool.shutdown(wait=False, cancel_futures=True)
         elif executor == "dask":
             from distributed import as_completed
 
@@ -550,12 +554,16 @@ def run_batch(jobs: Sequence[RunJob], *, executor: Literal["local", "dask"] = "l
                 raise ValueError("executor 'dask' needs a client")
             futures = {client.submit(execute_run, t, pure=False, key=f"harness-run-{Path(t['run_dir']).name}-"
                                      f"{uuid.uuid4().hex[:8]}"): i for i, t in enumerate(tasks)}
-            for fut in as_completed(list(futures)):
-                try:
-                    res = fut.result()
-                except Exception as exc:  # e.g. KilledWorker: that run failed, the rest go on
-                    res = _failed(exc)
-                done(futures[fut], res)
+            try:
+                for fut in as_completed(list(futures)):
+                    try:
+                        res = fut.result()
+                    except Exception as exc:  # e.g. KilledWorker: that run failed, the rest go on
+                        res = _failed(exc)
+                    done(futures[fut], res)
+            except BaseException:
+                client.cancel(list(futures))  # queued runs; a running task cannot be stopped
+                raise
         else:
             raise ValueError(f"executor must be 'local' or 'dask', got {executor!r}")
     finally:

@@ -71,8 +71,13 @@ def _cmd_batch(args: argparse.Namespace) -> int:
                  else f"{workers} local process{'es' if workers > 1 else ''}")
         print(f"{len(jobs)} runs on {where}; out {out}/", file=sys.stderr)
         out.mkdir(parents=True, exist_ok=True)
-        results = run_batch(jobs, executor=args.executor, workers=workers, client=client,
-                            time_bin_s=args.time_bin, progress=not args.quiet)
+        try:
+            results = run_batch(jobs, executor=args.executor, workers=workers, client=client,
+                                time_bin_s=args.time_bin, progress=not args.quiet)
+        except KeyboardInterrupt:
+            print("harness: interrupted; finished runs are kept, the same command resumes the batch",
+                  file=sys.stderr)
+            return 130
     table = batch_table(jobs, results, out=out)
     with atomic_path(out / "batch_summary.csv") as tmp:
         table.to_csv(tmp, index=False, float_format="%.6g")
@@ -80,6 +85,7 @@ def _cmd_batch(args: argparse.Namespace) -> int:
     agg = aggregate(table)
     if len(agg):
         print("\nacross seeds: mean and 95% t-interval")
+        agg["overrides"] = agg["overrides"].replace("", "-")
         print(agg.to_string(index=False, float_format=lambda v: f"{v:.4g}", na_rep="-"))
     for job, res in zip(jobs, results):
         if res["status"] == "failed":
