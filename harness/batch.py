@@ -17,8 +17,9 @@ Atomic and resumable: a run writes into ``<out>/<scenario>/.<folder>.partial-<ho
 and renames it to its folder only once every output is there (``manifest.json`` last). A
 directory rename onto an existing non-empty folder fails, so whichever process finishes a
 run first wins and a run folder is never replaced. A run whose folder holds a complete
-output with a matching ``manifest.json`` scenario hash is skipped; stale partial folders
-(from a killed batch) are removed unless a live process holds their lock.
+output with a matching ``manifest.json`` scenario hash is skipped (status ``skipped``: not
+recomputed); stale partial folders (from a killed batch) are removed unless a live process
+holds their lock.
 """
 
 from __future__ import annotations
@@ -392,18 +393,20 @@ def _die_with_parent(parent_pid: int) -> None:
         os._exit(1)
 
 
-def _commit(partial: Path, run_dir: Path, scenario_hash: str) -> Literal["done", "skipped"]:
+def _commit(partial: Path, run_dir: Path, scenario_hash: str) -> bool:
+    """Rename a complete `partial` to `run_dir`; False if another process committed the run
+    first (its folder stays, ours is dropped: the same configuration gives the same bytes)."""
     missing = _missing_outputs(partial)
     if missing:
         raise RuntimeError(f"run incomplete, missing {', '.join(missing)}")
     try:
         os.rename(partial, run_dir)  # fails if run_dir exists and is not empty: first one wins
-        return "done"
+        return True
     except OSError as exc:
         if exc.errno not in (errno.ENOTEMPTY, errno.EEXIST) or not _is_complete(run_dir, scenario_hash):
             raise
         shutil.rmtree(partial, ignore_errors=True)
-        return "skipped"  # another process completed this run first; theirs stays
+        return False
 
 
 def _child_main() -> int:
@@ -422,7 +425,8 @@ def _child_main() -> int:
             raise RuntimeError(f"the resolved scenario differs on this worker (hash "
                                f"{scenario.scenario_hash()[:12]}, expected {task['scenario_hash'][:12]})")
         run_scenario(scenario, out=partial, progress=False, time_bin_s=task["time_bin_s"])
-        reply = {"status": _commit(partial, run_dir, task["scenario_hash"]), "error": ""}
+        _commit(partial, run_dir, task["scenario_hash"])
+        reply = {"status": "done", "error": ""}  # computed here, whichever copy was kept
     except BaseException as exc:  # noqa: BLE001 -- the reply must report whatever stopped the run
         shutil.rmtree(partial, ignore_errors=True)
         reply = {"status": "failed", "error": _one_line(f"{type(exc).__name__}: {exc}")}

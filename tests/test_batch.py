@@ -171,12 +171,12 @@ def test_commit_first_one_wins_and_locked_partials_stay(tmp_path):
         p.mkdir(parents=True)
         _fake_run(p, "h")
     (mine / "targets.csv").write_text("mine")
-    assert _commit(mine, final, "h") == "done"
+    assert _commit(mine, final, "h") is True
     (theirs / "frames.csv").unlink()
     with pytest.raises(RuntimeError, match="missing frames.csv"):
         _commit(theirs, final, "h")  # an incomplete folder is never renamed into place
     _fake_run(theirs, "h")
-    assert _commit(theirs, final, "h") == "skipped"  # the run exists: theirs is dropped, mine stays
+    assert _commit(theirs, final, "h") is False  # the run exists: theirs is dropped, mine stays
     assert (final / "targets.csv").read_text() == "mine" and not theirs.exists()
     # a partial folder whose lock is held belongs to a live process: left alone
     live = tmp_path / "s" / ".seed1-abc.partial-c"
