@@ -489,7 +489,8 @@ def dask_client(scheduler: str | None, *, workers: int, timeout_s: float = 30.0)
         try:
             client.wait_for_workers(1, timeout=timeout_s)
         except TimeoutError:
-            raise UserError(f"--scheduler {scheduler}: no Dask worker joined within {timeout_s:g} s") from None
+            where = f"--scheduler {scheduler}" if scheduler else "the local Dask cluster"
+            raise UserError(f"{where}: no Dask worker joined within {timeout_s:g} s") from None
         # Client.nthreads() lists every worker; scheduler_info()["workers"] is capped at five
         # workers in some distributed releases (2025.4 to mid 2026).
         check_single_threaded(client.nthreads())

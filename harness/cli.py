@@ -55,7 +55,8 @@ def _cmd_batch(args: argparse.Namespace) -> int:
         raise UserError("--scheduler needs --executor dask")
     if args.scheduler and args.workers is not None:
         raise UserError("--workers does not apply to a running Dask scheduler (its workers are given)")
-    workers = args.workers if args.workers is not None else len(os.sched_getaffinity(0))
+    cpus = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+    workers = args.workers if args.workers is not None else cpus
     if workers < 1:
         raise UserError(f"--workers must be >= 1, got {workers}")
     if not args.time_bin > 0:
