@@ -89,17 +89,26 @@ _METHOD_COLORS = {"mono": "tab:blue", "bi": "tab:orange", "coop": "tab:green"}
 
 
 def error_over_time(path: Path, series: pd.DataFrame, title: str):
-    """RMSE per time bin, one line per method (``series`` from :func:`harness.io.results.timeseries`)."""
+    """RMSE and median error per time bin, one line per method.
+
+    ``series`` comes from :func:`harness.io.results.timeseries`. The RMSE is driven by the
+    few gross errors (unresolved targets), the median by the typical target: both are shown.
+    """
+    from matplotlib.ticker import LogFormatter
+
     plt = _pyplot()
-    fig, ax = plt.subplots(figsize=(9, 4), constrained_layout=True)
-    for method, g in series.groupby("method", sort=False):
-        ax.plot(g["bin_start_s"], g["rmse_m"], label=method, color=_METHOD_COLORS.get(method))
-    ax.set_yscale("log")
-    ax.set_xlabel("simulation time [s]")
-    ax.set_ylabel("location RMSE per time bin [m]")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend()
-    ax.set_title(title)
+    fig, axes = plt.subplots(2, 1, figsize=(9, 6.5), sharex=True, constrained_layout=True)
+    for ax, col, label in ((axes[0], "rmse_m", "RMSE"), (axes[1], "median_m", "median error")):
+        for method in [m for m in _METHOD_COLORS if m in set(series["method"])]:
+            g = series[series["method"] == method]
+            ax.plot(g["bin_start_s"], g[col], label=method, color=_METHOD_COLORS[method], marker=".")
+        ax.set_yscale("log")
+        ax.yaxis.set_major_formatter(LogFormatter(labelOnlyBase=False))
+        ax.set_ylabel(f"{label} per time bin [m]")
+        ax.grid(True, which="both", alpha=0.3)
+    axes[0].legend()
+    axes[1].set_xlabel("simulation time [s]")
+    axes[0].set_title(title)
     fig.savefig(path, dpi=110)
     plt.close(fig)
 

@@ -129,14 +129,25 @@ def summarize(targets_csv: str | os.PathLike, methods=None) -> pd.DataFrame:
 
 
 def timeseries(targets_csv: str | os.PathLike, *, bin_s: float) -> pd.DataFrame:
-    """RMSE and target count per time bin and method: ``bin_start_s, method, rmse_m, targets``."""
+    """Error statistics per time bin and method.
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``bin_start_s, method, rmse_m, median_m, p90_m, targets``.
+    """
     if not bin_s > 0:
         raise ValueError(f"bin_s must be positive, got {bin_s}")
     t = pd.read_csv(targets_csv, usecols=["time_s", "method", "err_m"])
     t = t[t["err_m"].notna()]
     t["bin_start_s"] = np.floor(t["time_s"] / bin_s) * bin_s
     g = t.groupby(["bin_start_s", "method"], sort=True)["err_m"]
-    out = pd.DataFrame({"rmse_m": g.apply(lambda e: float(np.sqrt(np.mean(e**2)))), "targets": g.size()})
+    out = pd.DataFrame({
+        "rmse_m": g.apply(lambda e: float(np.sqrt(np.mean(e**2)))),
+        "median_m": g.median(),
+        "p90_m": g.quantile(0.9),
+        "targets": g.size(),
+    })
     return out.reset_index()
 
 
