@@ -2,6 +2,9 @@
 
 At the paper's setup (K = 4, N = 10, L = 50, SNR_c = 30 dB) one run measures
 
+- ``paper-literal``: the paper's method as a straightforward per-frame implementation
+  (:func:`harness.localize.reference.paper_estimate_literal`: a double-precision 2-D FFT per
+  cancellation step, 256 x 256), with exhaustive association and eq. (29),
 - ``paper``: the paper's method (:data:`PAPER_OPTIONS`, FFT 256 x 256) called frame by frame,
 - ``default``: the default localizer called frame by frame (F = 1 per call),
 - ``batched``: the default localizer on all frames in one call,
@@ -29,7 +32,8 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from harness.localize.pipeline import PAPER_OPTIONS, LocalizerOptions, localize
+from harness.localize.pipeline import PAPER_OPTIONS, LocalizerOptions, combine, localize
+from harness.localize.reference import paper_estimate_literal
 from harness.metrics import match_to_truth
 from harness.paper import PaperSetup, paper_codes, simulate_trials
 
@@ -40,7 +44,7 @@ __all__ = ["BenchRecord", "run_bench", "random_targets"]
 class BenchRecord:
     """One row of the bench table."""
 
-    method: str  # "paper", "default" or "batched"
+    method: str  # "paper-literal", "paper", "default" or "batched"
     K: int
     frames: int
     frames_per_s: float  # cooperative frames per second, median over repeats
@@ -81,7 +85,24 @@ def _scene(num_targets: int, seed: int) -> PaperSetup:
     )
 
 
-def _run(setup: PaperSetup, tr, options: LocalizerOptions, *, per_frame: bool, frames: int):
+def _literal(setup: PaperSetup, tr, frames: int):
+    """The straightforward per-frame paper localizer (see the module docstring)."""
+    K = len(setup.targets_xy)
+    bw, n = setup.waveform.bandwidth_hz, setup.waveform.num_antennas
+    out = []
+    for f in range(frames):
+        est = [paper_estimate_literal(y[f], c, bandwidth_hz=bw, num_targets=K)
+               for y, c in ((tr.y_mono, tr.code_mono), (tr.y_bi, tr.code_bi))]
+        loc = combine(*est, radar_xy=setup.radar_xy, coop_xy=setup.coop_xy, broadside_rad=setup.broadside_rad,
+                      code_mono=tr.code_mono, code_bi=tr.code_bi, bandwidth_hz=bw, num_antennas=n,
+                      association=PAPER_OPTIONS.association, fusion=PAPER_OPTIONS.fusion)
+        out.append(loc.coop_xy)
+    return np.concatenate(out)
+
+
+def _run(setup: PaperSetup, tr, options: LocalizerOptions | None, *, per_frame: bool, frames: int):
+    if options is None:
+        return _literal(setup, tr, frames)
     K = len(setup.targets_xy)
     kw = dict(
         code_mono=tr.code_mono, code_bi=tr.code_bi, bandwidth_hz=setup.waveform.bandwidth_hz,
@@ -159,6 +180,7 @@ def run_bench(
     tr = simulate_trials(setup, snr_r_db, max(frames_paper, frames_single, frames_batched),
                          np.random.default_rng(sims[0]), codes)
     plan = [
+        ("paper-literal", setup, tr, None, True, frames_paper),
         ("paper", setup, tr, PAPER_OPTIONS, True, frames_paper),
         ("default", setup, tr, default, True, frames_single),
         ("batched", setup, tr, default, False, frames_batched),
@@ -180,15 +202,16 @@ def run_bench(
 
 def format_table(records: list[BenchRecord]) -> str:
     """The bench table as text, with the batched / paper speed ratio at K = 4."""
-    lines = [f"{'method':8s} {'K':>3s} {'frames':>7s} {'coop frames/s':>14s} {'MSE m^2':>10s} "
+    lines = [f"{'method':13s} {'K':>3s} {'frames':>7s} {'coop frames/s':>14s} {'MSE m^2':>10s} "
              f"{'peak RSS MB':>12s} {'traced MB':>10s}"]
     for r in records:
-        lines.append(f"{r.method:8s} {r.K:3d} {r.frames:7d} {r.frames_per_s:14.1f} {r.mse_m2:10.3g} "
+        lines.append(f"{r.method:13s} {r.K:3d} {r.frames:7d} {r.frames_per_s:14.1f} {r.mse_m2:10.3g} "
                      f"{r.peak_rss_mb:12.1f} {r.peak_traced_mb:10.1f}")
     fps = {(r.method, r.K): r.frames_per_s for r in records}
     if ("paper", 4) in fps and ("batched", 4) in fps:
-        lines.append(f"batched / paper (K = 4): {fps[('batched', 4)] / fps[('paper', 4)]:.1f}x; "
-                     f"batched / default frame by frame: {fps[('batched', 4)] / fps[('default', 4)]:.1f}x")
+        ratios = [f"batched / {m}: {fps[('batched', 4)] / fps[(m, 4)]:.1f}x"
+                  for m in ("paper-literal", "paper", "default") if (m, 4) in fps]
+        lines.append("K = 4: " + "; ".join(ratios))
     return "\n".join(lines)
 
 
