@@ -64,3 +64,92 @@ def summary_stats(err_m) -> dict[str, float]:
         "p90_m": float(np.percentile(e, 90)),
         "p95_m": float(np.percentile(e, 95)),
     }
+
+
+class ErrorAccumulator:
+    """Per-method error statistics of a run, gathered chunk by chunk as rows are written.
+
+    Keeps three numbers per row (time, method, error), not the rows themselves, so a long
+    run's summary needs neither the CSV read back nor its strings in memory. The results
+    equal :func:`harness.io.results.summarize` / :func:`~harness.io.results.timeseries` of
+    the written file (up to the file's 9 printed digits).
+
+    Parameters
+    ----------
+    methods : sequence of str
+        Method names, in table order; ``"mono"`` is the reference of ``gain_vs_mono``.
+    """
+
+    def __init__(self, methods):
+        self.methods = tuple(methods)
+        self._time: list[np.ndarray] = []
+        self._method: list[np.ndarray] = []
+        self._err: list[np.ndarray] = []
+        self._frames = np.zeros(len(self.methods), dtype=np.int64)
+        self._pair_ss = np.zeros((len(self.methods), 2))  # sum err_mono^2, sum err^2 over common targets
+
+    def add(self, *, time_s, method, err_m, frame, slot) -> None:
+        """Add one chunk of rows covering whole frames.
+
+        Parameters
+        ----------
+        time_s, err_m : (R,) float
+        method : (R,) int
+            Index into ``methods``.
+        frame, slot : (R,) int
+            Frame and target slot of each row, unique per method within the chunk; frames
+            do not continue into the next chunk.
+        """
+        method = np.asarray(method)
+        err = np.asarray(err_m, dtype=float)
+        self._time.append(np.asarray(time_s, dtype=float))
+        self._method.append(method.astype(np.int8))
+        self._err.append(err)
+        key = np.asarray(frame, dtype=np.int64) * (int(np.max(slot, initial=0)) + 1) + np.asarray(slot)
+        ref = self.methods.index("mono") if "mono" in self.methods else None
+        for m in range(len(self.methods)):
+            sel = method == m
+            self._frames[m] += np.unique(np.asarray(frame)[sel]).size
+            if ref is None:
+                continue
+            r = method == ref
+            _, i_ref, i_m = np.intersect1d(key[r], key[sel], return_indices=True)
+            e_ref, e_m = err[r][i_ref], err[sel][i_m]
+            ok = np.isfinite(e_ref) & np.isfinite(e_m)
+            self._pair_ss[m] += (np.sum(e_ref[ok] ** 2), np.sum(e_m[ok] ** 2))
+
+    def _columns(self):
+        cat = lambda xs, dt: np.concatenate(xs) if xs else np.empty(0, dt)  # noqa: E731
+        return cat(self._time, float), cat(self._method, np.int8), cat(self._err, float)
+
+    def errors(self) -> dict[str, np.ndarray]:
+        """All errors per method (NaN where a target had no estimate), metres."""
+        _, method, err = self._columns()
+        return {name: err[method == m] for m, name in enumerate(self.methods)}
+
+    def summary(self):
+        """Columns ``method, frames, targets, rmse_m, median_m, p90_m, p95_m, gain_vs_mono``."""
+        import pandas as pd
+
+        rows = []
+        for m, (name, err) in enumerate(self.errors().items()):
+            ss_ref, ss = self._pair_ss[m]
+            rows.append({"method": name, "frames": int(self._frames[m]), "targets": int(np.isfinite(err).sum()),
+                         **summary_stats(err), "gain_vs_mono": np.sqrt(ss_ref / ss) if ss > 0 else np.nan})
+        return pd.DataFrame(rows, columns=["method", "frames", "targets", "rmse_m", "median_m", "p90_m", "p95_m",
+                                           "gain_vs_mono"])
+
+    def timeseries(self, *, bin_s: float):
+        """``bin_start_s, method, rmse_m, median_m, p90_m, targets`` per time bin and method."""
+        import pandas as pd
+
+        if not bin_s > 0:
+            raise ValueError(f"bin_s must be positive, got {bin_s}")
+        time_s, method, err = self._columns()
+        ok = np.isfinite(err)
+        t = pd.DataFrame({"bin_start_s": np.floor(time_s[ok] / bin_s) * bin_s,
+                          "method": np.asarray(self.methods)[method[ok]], "err_m": err[ok]})
+        g = t.groupby(["bin_start_s", "method"], sort=True)["err_m"]
+        out = pd.DataFrame({"rmse_m": g.apply(lambda e: float(np.sqrt(np.mean(e**2)))), "median_m": g.median(),
+                            "p90_m": g.quantile(0.9), "targets": g.size()})
+        return out.reset_index()

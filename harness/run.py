@@ -36,10 +36,10 @@ import pandas as pd
 
 from harness.config import Scenario
 from harness.frames import FrameBatch, choose_egos, concatenate_frames, make_frames, required_context_range_m
-from harness.io.results import FRAME_COLUMNS, TARGET_COLUMNS, CsvStream, summarize, timeseries, write_json
+from harness.io.results import FRAME_COLUMNS, TARGET_COLUMNS, CsvStream, write_json
 from harness.localize.estimate import Estimates, estimate
 from harness.localize.pipeline import LocalizerOptions, combine
-from harness.metrics import match_to_truth
+from harness.metrics import ErrorAccumulator, match_to_truth
 from harness.radar.signal import observe
 from harness.radar.waveform import random_code
 
@@ -100,9 +100,11 @@ def localize_frames(batch: FrameBatch, *, scenario: Scenario, options: Localizer
 
     Returns
     -------
-    dict of column -> ndarray
+    columns : dict of column -> ndarray
         Columns :data:`harness.io.results.TARGET_COLUMNS`, rows ordered by frame, then
         method (mono, bi, coop), then target slot.
+    keys : (frame, method, slot) int arrays
+        Each row's frame index in ``batch``, index into :data:`METHODS`, and target slot.
     """
     profile = profile or _Profile()
     radar = scenario.radar
@@ -169,7 +171,8 @@ def localize_frames(batch: FrameBatch, *, scenario: Scenario, options: Localizer
                     pieces.append((np.repeat(idx[rows], k), np.full(rows.size * k, METHODS.index(method)),
                                    slots.ravel(), est_xy.reshape(-1, 2), np.sqrt(sq).ravel()))
     if not pieces:
-        return {c: np.empty(0) for c in TARGET_COLUMNS}
+        empty = np.empty(0, dtype=np.int64)
+        return {c: np.empty(0) for c in TARGET_COLUMNS}, (empty, empty, empty)
     frame = np.concatenate([p[0] for p in pieces])
     meth = np.concatenate([p[1] for p in pieces])
     slot = np.concatenate([p[2] for p in pieces])
@@ -178,7 +181,7 @@ def localize_frames(batch: FrameBatch, *, scenario: Scenario, options: Localizer
     order = np.lexsort((slot, meth, frame))
     frame, meth, slot, est_xy, err = frame[order], meth[order], slot[order], est_xy[order], err[order]
     true_xy = batch.target_xy_m[frame, slot]
-    return {
+    columns = {
         "time_s": batch.time_s[frame],
         "ego_id": batch.ego_id[frame],
         "coop_id": batch.coop_id[frame],
@@ -197,6 +200,7 @@ def localize_frames(batch: FrameBatch, *, scenario: Scenario, options: Localizer
         "snr_mono_db": batch.snr_mono_db[frame, slot],
         "snr_bi_db": batch.snr_bi_db[frame, slot],
     }
+    return columns, (frame, meth, slot)
 
 
 def _frame_rows(batch: FrameBatch) -> dict[str, np.ndarray]:
@@ -270,17 +274,19 @@ def run_scenario(scenario: Scenario, *, out: str | Path, progress: bool = True, 
         inputs = write_sumo_inputs(scenario, out)
     counts = {"frames": 0, "frames_no_targets": 0, "frames_no_coop": 0, "rows": 0}
     pending: list[FrameBatch] = []
+    stats = ErrorAccumulator(METHODS)  # summaries without reading targets.csv back
 
     def flush(tw: CsvStream, fw: CsvStream):
         if not pending:
             return
         batch = concatenate_frames(pending) if len(pending) > 1 else pending[0]
         pending.clear()
-        rows = localize_frames(batch, scenario=scenario, options=options, code_rng=rng["codes"],
-                               noise_rng=rng["noise"], profile=prof)
+        rows, (frame, method, slot) = localize_frames(batch, scenario=scenario, options=options,
+                                                      code_rng=rng["codes"], noise_rng=rng["noise"], profile=prof)
         with prof("writing"):
             tw.write(rows)
             fw.write(_frame_rows(batch))
+            stats.add(time_s=rows["time_s"], method=method, err_m=rows["err_m"], frame=frame, slot=slot)
 
     bar = tqdm(total=sim.duration_s, unit="sim s", desc=f"{scenario.name or 'run'}", disable=not progress,
                bar_format="{l_bar}{bar}| {n:.0f}/{total:.0f} sim s [{elapsed}<{remaining}]")
@@ -315,21 +321,20 @@ def run_scenario(scenario: Scenario, *, out: str | Path, progress: bool = True, 
     bar.close()
 
     with prof("writing"):
-        summary = summarize(out / "targets.csv", methods=list(METHODS))
-        series = timeseries(out / "targets.csv", bin_s=time_bin_s)
+        summary = stats.summary()
+        series = stats.timeseries(bin_s=time_bin_s)
         for name, table in (("summary.csv", summary), ("timeseries.csv", series)):
             from harness.io.atomic import atomic_path
 
             with atomic_path(out / name) as tmp:
-                table.to_csv(tmp, index=False, float_format="%.6g")
-        errors = pd.read_csv(out / "targets.csv", usecols=["method", "err_m"])
+                table.to_csv(tmp, index=False, float_format="%.9g")
         title = f"{scenario.name}: seed {sim.seed}"
         from harness.io.atomic import atomic_path
 
         with atomic_path(out / "error_over_time.png") as tmp:
             plots.error_over_time(tmp, series, title)
         with atomic_path(out / "error_cdf.png") as tmp:
-            plots.error_cdf(tmp, {m: errors.loc[errors.method == m, "err_m"].to_numpy() for m in METHODS}, title)
+            plots.error_cdf(tmp, stats.errors(), title)
     wall = time.perf_counter() - t_start
     manifest = {
         "scenario": scenario.to_dict(),

@@ -8,7 +8,7 @@ import pandas as pd
 import pytest
 
 from harness.cli import main
-from harness.io.results import FRAME_COLUMNS, TARGET_COLUMNS
+from harness.io.results import FRAME_COLUMNS, TARGET_COLUMNS, summarize, timeseries
 from harness.sim.nets import REPO_ROOT, sumo_binary
 from sumo_fcd import read_fcd
 
@@ -48,6 +48,11 @@ def test_outputs_complete(small_run):
     assert {"sumo", "frames", "radar", "localization", "writing"} <= set(m["profile_s"])
     s = pd.read_csv(out / "summary.csv")
     assert list(s.method) == ["mono", "bi", "coop"]
+    # the streamed statistics equal those recomputed from the written file (9 printed digits)
+    again = summarize(out / "targets.csv", ["mono", "bi", "coop"])
+    np.testing.assert_allclose(s.iloc[:, 1:].to_numpy(float), again.iloc[:, 1:].to_numpy(float), rtol=1e-7)
+    np.testing.assert_allclose(pd.read_csv(out / "timeseries.csv").iloc[:, 2:].to_numpy(float),
+                               timeseries(out / "targets.csv", bin_s=5).iloc[:, 2:].to_numpy(float), rtol=1e-7)
     # summary counts equal the rows of targets.csv
     assert s.set_index("method")["targets"].to_dict() == t.groupby("method").err_m.count().to_dict()
     ts = pd.read_csv(out / "timeseries.csv")
