@@ -89,3 +89,35 @@ def test_bad_arguments(kwargs, match, rng):
 def test_code_shape_checked(rng):
     with pytest.raises(ValueError, match=r"code must have shape"):
         estimate(np.zeros((2, N, L), complex), np.ones(L + 1), bandwidth_hz=B, num_targets=1)
+
+
+def test_joint_normal_matrix_is_jtj(rng):
+    """The factored Levenberg-Marquardt normal matrix equals J^T J of a finite-difference Jacobian.
+
+    Model ``sum_k a_k conj(A_k) conj(B_k) s`` as a real vector (Re, Im), parameters ordered
+    (Re a_1..K, Im a_1..K, nu_1..K, u_1..K). It is linear in a, so those columns are exact;
+    central differences in (nu, u) with step 1e-6 err by ~h^2 (2 pi L)^2 / 6 < 1e-8 relative
+    and by eps/h ~ 1e-10 from rounding, far below the 1e-6 tolerance.
+    """
+    from harness.localize.estimate import _Model
+    from harness.radar.waveform import code_spectrum
+
+    F, K, n, l = 2, 3, 4, 8
+    model = _Model(code_spectrum(random_code(rng, l, size=(F,))), n, l)
+    nu, u = rng.random((F, K)), rng.uniform(-1, 1, (F, K))
+    amp = rng.normal(size=(F, K)) + 1j * rng.normal(size=(F, K))
+
+    def signal(theta):  # theta (F, 4 K) -> (F, 2 n l)
+        th = theta.reshape(F, 4, K)
+        a, b = model.phases(th[:, 2], th[:, 3])
+        r = model.residual(np.zeros((F, n, l), complex), th[:, 0] + 1j * th[:, 1], a, b)
+        return np.concatenate([-r.real, -r.imag], axis=1).reshape(F, -1)
+
+    theta = np.concatenate([amp.real, amp.imag, nu, u], axis=1)
+    h = 1e-6
+    jac = np.stack([(signal(theta + h * e) - signal(theta - h * e)) / (2 * h) for e in np.eye(4 * K)], axis=2)
+    jtj = np.swapaxes(jac, 1, 2) @ jac
+    a, b = model.phases(nu, u)
+    normal = model.normal_matrix(amp, a, b)
+    assert normal.shape == (F, 4 * K, 4 * K)
+    np.testing.assert_allclose(normal, jtj, rtol=0, atol=1e-6 * np.abs(jtj).max())

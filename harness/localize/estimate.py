@@ -153,6 +153,10 @@ class _Model:
         self.norm = num_antennas * self.w.sum(-1)  # ||h||^2, (F or 1,)
         self._dl = (2j * np.pi * self.l[:, None]) ** np.arange(3)  # (L, 3)
         self._dp = ((1j * np.pi * self.p[:, None]) ** np.arange(3)).T  # (3, N)
+        # Gram factor weights (pi p)^m and w_l (2 pi l)^m: the derivative scales folded in
+        self._p_pow = (np.pi * self.p) ** np.arange(3)[:, None]  # (3, N)
+        self._wl_pow = self.w[:, None, :] * (2 * np.pi * self.l) ** np.arange(3)[:, None]  # (F or 1, 3, L)
+        self._s_l = self.s.conj()[:, :, None] * (2 * np.pi * self.l[:, None]) ** np.arange(2)  # (F or 1, L, 2)
 
     def phases(self, nu, u):
         """A_p = exp(j pi p u), B_l = exp(j 2 pi l nu): shapes (..., N), (..., L)."""
@@ -214,22 +218,49 @@ class _Model:
 
     def residual(self, y, amp, a, b):
         """y - sum_k amp_k h_k with h_k = conj(A_k) conj(B_k) s, (F, N, L); a (F, K, N), b (F, K, L)."""
-        return y - np.swapaxes(a.conj() * amp[..., None], 1, 2) @ (b.conj() * self.s[:, None, :])
+        r = np.swapaxes(a.conj() * amp[..., None], 1, 2) @ (b.conj() * self.s[:, None, :])
+        return np.subtract(y, r, out=r)  # in place: a fresh (F, N, L) array costs page faults
 
-    def gram_factors(self, a, b, powers: int):
-        """Antenna and bin factors of atom inner products, each (powers, F, K, K).
+    def gram_factors(self, a, b):
+        """Antenna and bin factors of atom inner products for powers 0, 1, 2, each (F, 3, K, K).
 
-        ``ap[m, f, i, j] = sum_p p^m A_i conj(A_j)`` and ``bl[m, f, i, j] = sum_l l^m w_l B_i
-        conj(B_j)``; the Gram matrix is ``h_i^H h_j = ap[0] bl[0]``.
+        ``ap[f, m, i, j] = sum_p (pi p)^m A_i conj(A_j)`` and ``bl[f, m, i, j] = sum_l
+        (2 pi l)^m w_l B_i conj(B_j)``; the Gram matrix is ``h_i^H h_j = ap[:, 0] bl[:, 0]``.
         """
         F, K, N = a.shape
         L = b.shape[-1]
-        m = np.arange(powers)[:, None]
-        # All powers in one batched product: (F, powers K, N) @ (F, N, K).
-        ap = (a[:, None] * (self.p**m)[:, None, :]).reshape(F, powers * K, N) @ np.swapaxes(a.conj(), 1, 2)
-        wl = self.w[:, None, None, :] * (self.l**m)[None, :, None, :]  # (F or 1, powers, 1, L)
-        bl = (b[:, None] * wl).reshape(F, powers * K, L) @ np.swapaxes(b.conj(), 1, 2)
-        return ap.reshape(F, powers, K, K).swapaxes(0, 1), bl.reshape(F, powers, K, K).swapaxes(0, 1)
+        # All powers in one batched product: (F, 3 K, N) @ (F, N, K), reshaped as a view.
+        ap = (a[:, None] * self._p_pow[:, None, :]).reshape(F, 3 * K, N) @ np.swapaxes(a.conj(), 1, 2)
+        bl = (b[:, None] * self._wl_pow[:, :, None, :]).reshape(F, 3 * K, L) @ np.swapaxes(b.conj(), 1, 2)
+        return ap.reshape(F, 3, K, K), bl.reshape(F, 3, K, K)
+
+    def normal_matrix(self, amp, a, b) -> np.ndarray:
+        """Gauss-Newton normal matrix ``Re(J^H J)`` of :meth:`joint_refine`, (F, 4 K, 4 K).
+
+        Parameters are ordered type-major, ``(Re a_1..K, Im a_1..K, nu_1..K, u_1..K)``.
+        """
+        F, K = amp.shape
+        ap, bl = self.gram_factors(a, b)
+        # Jacobian columns h_k, j h_k, -j a_k (2 pi l) h_k, -j a_k (pi p) h_k: three complex
+        # column types, whose Gram blocks (products of the factors) give every real block.
+        # Only the upper blocks are computed; the lower ones are their transposes.
+        outer = amp.conj()[:, :, None] * amp[:, None, :]
+        c00 = ap[:, 0] * bl[:, 0]
+        x_n = ap[:, 0] * bl[:, 1] * amp[:, None, :]  # h_i^H (2 pi l) h_j a_j
+        x_u = ap[:, 1] * bl[:, 0] * amp[:, None, :]
+        out = np.empty((F, 4, K, 4, K))
+        out[:, 0, :, 0] = out[:, 1, :, 1] = c00.real
+        out[:, 1, :, 0] = c00.imag
+        np.negative(c00.imag, out=out[:, 0, :, 1])
+        out[:, 0, :, 2], out[:, 0, :, 3] = x_n.imag, x_u.imag  # Re(-j x) = Im x
+        np.negative(x_n.real, out=out[:, 1, :, 2])
+        np.negative(x_u.real, out=out[:, 1, :, 3])
+        out[:, 2, :, 2] = (outer * (ap[:, 0] * bl[:, 2])).real
+        out[:, 2, :, 3] = (outer * (ap[:, 1] * bl[:, 1])).real
+        out[:, 3, :, 3] = (outer * (ap[:, 2] * bl[:, 0])).real
+        for i, j in ((0, 2), (1, 2), (0, 3), (1, 3), (2, 3)):
+            out[:, j, :, i] = np.swapaxes(out[:, i, :, j], 1, 2)
+        return out.reshape(F, 4 * K, 4 * K)
 
     def joint_refine(self, y, nu, u, amp, a, b, *, iterations: int):
         """Levenberg-Marquardt on all K targets at once: min ||y - sum_k a_k h_k(nu_k, u_k)||^2.
@@ -239,31 +270,27 @@ class _Model:
         antenna sums times frequency sums (O(K^2 (N + L)) per frame) and only the gradient
         touches the data. Converges quadratically where cyclic single-target passes crawl.
 
-        Returns the refined (nu, u, amp) and the residual power ``||r||^2`` per frame.
+        Returns the refined (nu, u, amp), their phase vectors (a, b) and the residual power
+        ``||r||^2`` per frame.
         """
         F, K = nu.shape
-        mp = np.array([0, 0, 0, 1])  # columns: Re a, Im a, d/dnu, d/du
-        ml = np.array([0, 0, 1, 0])
-        s_conj = np.broadcast_to(self.s.conj(), (F, len(self.l)))[:, :, None]
         r = self.residual(y, amp, a, b)
         cost = _power(r)
         lam = np.full(F, 1e-3)
-        eye = np.eye(4 * K)
         for _ in range(iterations):
-            ap, bl = self.gram_factors(a, b, 3)
-            gamma = np.stack([np.ones_like(amp), 1j * np.ones_like(amp), -2j * np.pi * amp, -1j * np.pi * amp], 1)
-            prod = ap[mp[:, None] + mp[None, :]] * bl[ml[:, None] + ml[None, :]]  # (4, 4, F, K, K)
-            gram = gamma.conj()[:, :, :, None, None] * np.transpose(prod, (2, 0, 3, 1, 4)) * gamma[:, None, None, :, :]
-            normal = gram.real.reshape(F, 4 * K, 4 * K)
-            bt = np.swapaxes(b, 1, 2) * s_conj  # (F, L, K): conj(s_l) B_k[l]
-            t = r @ np.concatenate([bt, bt * self.l[:, None]], axis=2)  # (F, N, 2K)
-            q00 = np.einsum("fkn,fnk->fk", a, t[..., :K])
-            q01 = np.einsum("fkn,fnk->fk", a, t[..., K:])
-            q10 = np.einsum("fkn,fnk->fk", a * self.p, t[..., :K])
-            grad = np.real(gamma.conj() * np.stack([q00, q00, q01, q10], 1)).reshape(F, 4 * K)
-            diag = np.diagonal(normal, axis1=1, axis2=2)
-            # Marquardt scaling, plus a tiny ridge for degenerate columns (a zero amplitude)
-            damped = normal + (lam[:, None] * diag + 1e-12 * diag.max(1, keepdims=True) + 1e-300)[:, :, None] * eye
+            # h_k^H r, ((2 pi l) h_k)^H r and ((pi p) h_k)^H r: antenna sums first (one
+            # product for A and pi p A), then both bin sums in one product
+            ar = np.concatenate([a, a * (np.pi * self.p)], axis=1) @ r  # (F, 2K, L)
+            ar.reshape(F, 2, K, -1)[...] *= b[:, None]
+            q = ar @ self._s_l  # (F, 2K, 2)
+            q00, q01, q10 = q[:, :K, 0], q[:, :K, 1], q[:, K:, 0]
+            # Re(column^H r) for the columns h, j h, -j a (2 pi l) h, -j a (pi p) h
+            grad = np.concatenate([q00.real, q00.imag, -(amp.conj() * q01).imag, -(amp.conj() * q10).imag], axis=1)
+            damped = self.normal_matrix(amp, a, b)
+            diag = np.diagonal(damped, axis1=1, axis2=2).copy()
+            # Marquardt scaling, plus a tiny ridge for degenerate columns (a zero amplitude),
+            # added in place on the diagonal
+            damped.reshape(F, -1)[:, :: 4 * K + 1] += lam[:, None] * diag + 1e-12 * diag.max(1, keepdims=True) + 1e-300
             step = np.linalg.solve(damped, grad[..., None])[..., 0].reshape(F, 4, K)
             amp_new = amp + step[:, 0] + 1j * step[:, 1]
             nu_new, u_new = _wrap(nu + step[:, 2], u + step[:, 3])
@@ -277,7 +304,7 @@ class _Model:
             r = np.where(ok[:, None, None], r_new, r)
             cost = np.where(ok, cost_new, cost)
             lam = np.where(ok, lam / 10, lam * 10)
-        return nu, u, amp, cost
+        return nu, u, amp, a, b, cost
 
 
 def _power(x) -> np.ndarray:
@@ -428,10 +455,9 @@ def _sequential(y, spectrum, *, num_targets, refine, grid, newton_steps, joint_i
         # a strong target biased by an undetected neighbour would otherwise leave a residual
         # peak stronger than a weak target (NOMP's cyclic step, done jointly).
         n_iter = joint_iterations + (final_iterations if n == K else 0)
-        nu[:, :n], u[:, :n], amp[:, :n], power = model.joint_refine(
+        nu[:, :n], u[:, :n], amp[:, :n], a[:, :n], b[:, :n], power = model.joint_refine(
             y, nu[:, :n], u[:, :n], amp[:, :n], a[:, :n], b[:, :n], iterations=n_iter
         )
-        a[:, :n], b[:, :n] = model.phases(nu[:, :n], u[:, :n])
         if n == K:
             return nu, u, amp, power
         z = spectrum.conj()[:, None, :] * model.residual(y, amp[:, :n], a[:, :n], b[:, :n])
