@@ -9,7 +9,7 @@ true targets by minimum total squared error before the MSE is taken.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
