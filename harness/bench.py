@@ -14,6 +14,10 @@ view, drawn from the seed). A cooperative frame is one mono-static and one bi-st
 observation localized, associated and fused. Each timing is repeated and the median kept,
 since the machine may be shared; every repeat computes the same estimates.
 
+``mse_m2`` is each row's MSE over its own frames; ``mse_common_m2`` the MSE of the K = 4
+rows over the frames they all share (the first ``--frames-paper``), the same noise for
+every method, so that the batched and frame-by-frame default can be compared directly.
+
 Memory: ``peak_rss_mb`` is the process's resident high-water mark
 (``resource.getrusage(RUSAGE_SELF).ru_maxrss``) after the measurement, so it only grows
 through the run (the measurements run in table order); ``peak_traced_mb`` is the peak of
@@ -28,7 +32,7 @@ import resource
 import sys
 import time
 import tracemalloc
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 
 import numpy as np
 
@@ -51,6 +55,9 @@ class BenchRecord:
     mse_m2: float  # cooperative location MSE, mean over targets
     peak_rss_mb: float
     peak_traced_mb: float
+    # MSE over the frames all K = 4 rows share (the first ``min(frames)``), so that the
+    # methods compare on the same noise; NaN for the other target counts.
+    mse_common_m2: float = float("nan")
 
 
 def random_targets(rng: np.random.Generator, num: int, *, min_sep_m: float = 5.0, setup: PaperSetup = PaperSetup()):
@@ -114,7 +121,12 @@ def _run(setup: PaperSetup, tr, options: LocalizerOptions | None, *, per_frame: 
     return np.concatenate([localize(tr.y_mono[f : f + 1], tr.y_bi[f : f + 1], **kw).coop_xy for f in range(frames)])
 
 
-def _measure(method, setup, tr, options, *, per_frame, frames, repeats) -> BenchRecord:
+def _sq_errors(setup, xy) -> np.ndarray:
+    K = len(setup.targets_xy)
+    return match_to_truth(xy, np.broadcast_to(setup.targets, (len(xy), K, 2)))[1]
+
+
+def _measure(method, setup, tr, options, *, per_frame, frames, repeats) -> tuple[BenchRecord, np.ndarray]:
     run = lambda n: _run(setup, tr, options, per_frame=per_frame, frames=n)  # noqa: E731
     run(1)  # warm up caches and FFT plans outside the timing
     times, xy = [], None
@@ -123,7 +135,7 @@ def _measure(method, setup, tr, options, *, per_frame, frames, repeats) -> Bench
         xy = run(frames)
         times.append(time.perf_counter() - t0)
     K = len(setup.targets_xy)
-    _, sq = match_to_truth(xy, np.broadcast_to(setup.targets, (frames, K, 2)))
+    sq = _sq_errors(setup, xy)
     tracemalloc.start()
     run(min(frames, 10) if per_frame else frames)  # per frame, the peak is that of one frame
     _, traced = tracemalloc.get_traced_memory()
@@ -131,7 +143,7 @@ def _measure(method, setup, tr, options, *, per_frame, frames, repeats) -> Bench
     # ru_maxrss is in KiB on Linux (bytes on macOS).
     rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / (2**20 if sys.platform == "darwin" else 2**10)
     return BenchRecord(method, K, frames, frames / float(np.median(times)), float(np.nanmean(np.nanmean(sq, 0))),
-                       rss, traced / 2**20)
+                       rss, traced / 2**20), xy
 
 
 def run_bench(
@@ -185,16 +197,21 @@ def run_bench(
         ("default", setup, tr, default, True, frames_single),
         ("batched", setup, tr, default, False, frames_batched),
     ]
-    records = []
+    records, estimates = [], []
     for method, setup_k, tr_k, options, per_frame, frames in plan:
-        records.append(_measure(method, setup_k, tr_k, options, per_frame=per_frame, frames=frames, repeats=repeats))
+        rec, xy = _measure(method, setup_k, tr_k, options, per_frame=per_frame, frames=frames, repeats=repeats)
+        records.append(rec)
+        estimates.append(xy)
         if progress is not None:
             progress(records[-1])
+    common = min(len(xy) for xy in estimates)
+    records = [replace(r, mse_common_m2=float(np.nanmean(np.nanmean(_sq_errors(setup, xy[:common]), 0))))
+               for r, xy in zip(records, estimates)]
     for k, ss in zip(large_k, sims[1:]):
         setup_k = _scene(k, seed)
         tr_k = simulate_trials(setup_k, snr_r_db, frames_large, np.random.default_rng(ss), codes)
         records.append(_measure("batched", setup_k, tr_k, default, per_frame=False, frames=frames_large,
-                                repeats=repeats))
+                                repeats=repeats)[0])
         if progress is not None:
             progress(records[-1])
     return records
@@ -203,10 +220,10 @@ def run_bench(
 def format_table(records: list[BenchRecord]) -> str:
     """The bench table as text, with the batched / paper speed ratio at K = 4."""
     lines = [f"{'method':13s} {'K':>3s} {'frames':>7s} {'coop frames/s':>14s} {'MSE m^2':>10s} "
-             f"{'peak RSS MB':>12s} {'traced MB':>10s}"]
+             f"{'MSE common':>11s} {'peak RSS MB':>12s} {'traced MB':>10s}"]
     for r in records:
         lines.append(f"{r.method:13s} {r.K:3d} {r.frames:7d} {r.frames_per_s:14.1f} {r.mse_m2:10.3g} "
-                     f"{r.peak_rss_mb:12.1f} {r.peak_traced_mb:10.1f}")
+                     f"{r.mse_common_m2:11.3g} {r.peak_rss_mb:12.1f} {r.peak_traced_mb:10.1f}")
     fps = {(r.method, r.K): r.frames_per_s for r in records}
     if ("paper", 4) in fps and ("batched", 4) in fps:
         ratios = [f"batched / {m}: {fps[('batched', 4)] / fps[(m, 4)]:.1f}x"

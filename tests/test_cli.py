@@ -124,6 +124,11 @@ def test_bench_tiny_run_writes_records(tmp_path, capsys):
     for r in records:
         assert {"method", "K", "frames_per_s", "mse_m2", "peak_rss_mb"} <= set(r)
         assert r["frames_per_s"] > 0 and r["peak_rss_mb"] > 0 and np.isfinite(r["mse_m2"]) and r["mse_m2"] >= 0
+    # The batched and frame-by-frame default compute the same estimates on the shared
+    # frames, so their common-frame MSE agrees to rounding; the two paper rows likewise.
+    common = {r["method"]: r["mse_common_m2"] for r in records if r["K"] == 4}
+    assert common["batched"] == pytest.approx(common["default"], rel=1e-6)
+    assert common["paper"] == pytest.approx(common["paper-literal"], rel=1e-6)
     assert list(pd.read_csv(csv).method) == [r["method"] for r in records]
     assert "batched / paper-literal" in capsys.readouterr().out
 

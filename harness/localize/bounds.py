@@ -252,12 +252,16 @@ def _fim_nu_theta(nu, theta, amp, pw, n_ant, singular="raise") -> np.ndarray:
     u = np.sin(theta)
     p = np.arange(n_ant, dtype=float)
     l = np.arange(pw.shape[1], dtype=float)
-    du = u[:, None, :] - u[:, :, None]  # [k, k'] = u_k' - u_k
-    dnu = nu[:, None, :] - nu[:, :, None]
-    ea = np.exp(-1j * np.pi * du[..., None] * p)  # (F, K, K, N)
-    eb = np.exp(-2j * np.pi * dnu[..., None] * l) * pw[:, None, None, :]  # (F, K, K, L)
-    a0, a1, a2 = ea.sum(-1), (ea * p).sum(-1), (ea * p * p).sum(-1)
-    b0, b1, b2 = eb.sum(-1), (eb * l).sum(-1), (eb * l * l).sum(-1)
+    # The sums over antennas and bins of exp(-j pi p (u_k' - u_k)) p^m and of
+    # exp(-j 2 pi l (nu_k' - nu_k)) l^m |s_l|^2 are Gram products of per-target phase
+    # vectors: O(K (N + L)) exponentials instead of O(K^2 (N + L)).
+    ph_a = np.exp(1j * np.pi * u[..., None] * p)  # (F, K, N)
+    ph_b = np.exp(2j * np.pi * nu[..., None] * l)  # (F, K, L)
+    ph_a_h = np.conj(np.swapaxes(ph_a, -1, -2))
+    ph_b_h = np.conj(np.swapaxes(ph_b, -1, -2))
+    a0, a1, a2 = ((ph_a * p**m) @ ph_a_h for m in range(3))
+    pb = ph_b * pw[:, None, :]
+    b0, b1, b2 = ((pb * l**m) @ ph_b_h for m in range(3))
 
     c_nu = -2j * np.pi  # d/dnu of exp(-j 2 pi l nu) per unit l
     c_th = -1j * np.pi * np.cos(theta)  # (F, K): d/dtheta of exp(-j pi p sin theta) per p

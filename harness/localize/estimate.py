@@ -43,7 +43,7 @@ ESTIMATORS: tuple[str, ...] = ("fft", "nomp")
 DEFAULT_GRID: dict[str, tuple[int, int]] = {"fft": (256, 256), "nomp": (128, 32)}
 #: Frames processed together: a block's arrays (a few MB) stay in cache, and results do not
 #: depend on it (every step is per frame).
-FRAME_BLOCK = 128
+FRAME_BLOCK = 256
 
 
 @dataclass(frozen=True)
@@ -262,7 +262,45 @@ class _Model:
             out[:, j, :, i] = np.swapaxes(out[:, i, :, j], 1, 2)
         return out.reshape(F, 4 * K, 4 * K)
 
-    def joint_refine(self, y, nu, u, amp, a, b, *, iterations: int):
+    def take(self, idx) -> "_Model":
+        """The model of frames ``idx`` (itself when all frames share one code)."""
+        return self if len(self.s) == 1 else _Model(self.s[idx], len(self.p), len(self.l))
+
+    def lm_step(self, y, nu, u, amp, a, b, r, cost, lam):
+        """One Levenberg-Marquardt step of :meth:`joint_refine` on every frame given.
+
+        Returns the new state (nu, u, amp, a, b, r, cost, lam) and the relative cost
+        decrease per frame (0 where the step was rejected).
+        """
+        F, K = nu.shape
+        # h_k^H r, ((2 pi l) h_k)^H r and ((pi p) h_k)^H r: antenna sums first (one
+        # product for A and pi p A), then both bin sums in one product
+        ar = np.concatenate([a, a * (np.pi * self.p)], axis=1) @ r  # (F, 2K, L)
+        ar.reshape(F, 2, K, -1)[...] *= b[:, None]
+        q = ar @ self._s_l  # (F, 2K, 2)
+        q00, q01, q10 = q[:, :K, 0], q[:, :K, 1], q[:, K:, 0]
+        # Re(column^H r) for the columns h, j h, -j a (2 pi l) h, -j a (pi p) h
+        grad = np.concatenate([q00.real, q00.imag, -(amp.conj() * q01).imag, -(amp.conj() * q10).imag], axis=1)
+        damped = self.normal_matrix(amp, a, b)
+        diag = np.diagonal(damped, axis1=1, axis2=2).copy()
+        # Marquardt scaling, plus a tiny ridge for degenerate columns (a zero amplitude),
+        # added in place on the diagonal
+        damped.reshape(F, -1)[:, :: 4 * K + 1] += lam[:, None] * diag + 1e-12 * diag.max(1, keepdims=True) + 1e-300
+        step = np.linalg.solve(damped, grad[..., None])[..., 0].reshape(F, 4, K)
+        amp_new = amp + step[:, 0] + 1j * step[:, 1]
+        nu_new, u_new = _wrap(nu + step[:, 2], u + step[:, 3])
+        a_new, b_new = self.phases(nu_new, u_new)
+        r_new = self.residual(y, amp_new, a_new, b_new)
+        cost_new = _power(r_new)
+        ok = cost_new < cost
+        decrease = np.where(ok, (cost - cost_new) / np.maximum(cost, np.finfo(float).tiny), 0.0)
+        return (
+            np.where(ok[:, None], nu_new, nu), np.where(ok[:, None], u_new, u), np.where(ok[:, None], amp_new, amp),
+            np.where(ok[:, None, None], a_new, a), np.where(ok[:, None, None], b_new, b),
+            np.where(ok[:, None, None], r_new, r), np.where(ok, cost_new, cost), np.where(ok, lam / 10, lam * 10),
+        ), decrease
+
+    def joint_refine(self, y, nu, u, amp, a, b, *, iterations: int, max_iterations: int = 0, rtol: float = 1e-5):
         """Levenberg-Marquardt on all K targets at once: min ||y - sum_k a_k h_k(nu_k, u_k)||^2.
 
         The real parameters per target are (Re a, Im a, nu, u). Every Jacobian column is
@@ -270,40 +308,34 @@ class _Model:
         antenna sums times frequency sums (O(K^2 (N + L)) per frame) and only the gradient
         touches the data. Converges quadratically where cyclic single-target passes crawl.
 
+        Every frame takes ``iterations`` steps; up to ``max_iterations`` in all, a frame goes
+        on while its last step lowered the cost by more than ``rtol`` (relative). Near the
+        optimum the cost is ~ sigma^2 N L, so a 1e-6 decrease moves the parameters by about
+        sqrt(1e-6 N L) ~ 0.02 of their CRB standard deviation: statistically nothing, while
+        noise-free data converge to machine precision. Each frame's steps depend only on
+        its own data, so the results do not depend on the other frames of the batch.
+
         Returns the refined (nu, u, amp), their phase vectors (a, b) and the residual power
         ``||r||^2`` per frame.
         """
         F, K = nu.shape
         r = self.residual(y, amp, a, b)
-        cost = _power(r)
-        lam = np.full(F, 1e-3)
-        for _ in range(iterations):
-            # h_k^H r, ((2 pi l) h_k)^H r and ((pi p) h_k)^H r: antenna sums first (one
-            # product for A and pi p A), then both bin sums in one product
-            ar = np.concatenate([a, a * (np.pi * self.p)], axis=1) @ r  # (F, 2K, L)
-            ar.reshape(F, 2, K, -1)[...] *= b[:, None]
-            q = ar @ self._s_l  # (F, 2K, 2)
-            q00, q01, q10 = q[:, :K, 0], q[:, :K, 1], q[:, K:, 0]
-            # Re(column^H r) for the columns h, j h, -j a (2 pi l) h, -j a (pi p) h
-            grad = np.concatenate([q00.real, q00.imag, -(amp.conj() * q01).imag, -(amp.conj() * q10).imag], axis=1)
-            damped = self.normal_matrix(amp, a, b)
-            diag = np.diagonal(damped, axis1=1, axis2=2).copy()
-            # Marquardt scaling, plus a tiny ridge for degenerate columns (a zero amplitude),
-            # added in place on the diagonal
-            damped.reshape(F, -1)[:, :: 4 * K + 1] += lam[:, None] * diag + 1e-12 * diag.max(1, keepdims=True) + 1e-300
-            step = np.linalg.solve(damped, grad[..., None])[..., 0].reshape(F, 4, K)
-            amp_new = amp + step[:, 0] + 1j * step[:, 1]
-            nu_new, u_new = _wrap(nu + step[:, 2], u + step[:, 3])
-            a_new, b_new = self.phases(nu_new, u_new)
-            r_new = self.residual(y, amp_new, a_new, b_new)
-            cost_new = _power(r_new)
-            ok = cost_new < cost
-            nu, u = np.where(ok[:, None], nu_new, nu), np.where(ok[:, None], u_new, u)
-            amp = np.where(ok[:, None], amp_new, amp)
-            a, b = np.where(ok[:, None, None], a_new, a), np.where(ok[:, None, None], b_new, b)
-            r = np.where(ok[:, None, None], r_new, r)
-            cost = np.where(ok, cost_new, cost)
-            lam = np.where(ok, lam / 10, lam * 10)
+        state = [nu, u, amp, a, b, r, _power(r), np.full(F, 1e-3)]
+        going = np.ones(F, dtype=bool)
+        for it in range(max(iterations, max_iterations)):
+            if it < iterations:
+                state, decrease = self.lm_step(y, *state)
+                going &= decrease > rtol
+                continue
+            idx = np.flatnonzero(going)
+            if idx.size == 0:
+                break
+            # Only the frames still converging take the step (a handful, typically).
+            sub, decrease = self.take(idx).lm_step(y[idx], *(x[idx] for x in state))
+            for x, x_sub in zip(state, sub):
+                x[idx] = x_sub
+            going[idx] = decrease > rtol
+        nu, u, amp, a, b, _, cost, _ = state
         return nu, u, amp, a, b, cost
 
 
@@ -321,9 +353,10 @@ def estimate(
     num_targets: int,
     method: EstimatorName = "nomp",
     grid: tuple[int, int] | None = None,
-    newton_steps: int = 3,
-    joint_iterations: int = 2,
-    final_iterations: int = 2,
+    newton_steps: int = 1,
+    joint_iterations: int = 1,
+    final_iterations: int = 1,
+    max_iterations: int = 8,
     workers: int | None = None,
 ) -> Estimates:
     """Estimate K delays, DOAs and amplitudes per frame by successive cancellation.
@@ -350,6 +383,9 @@ def estimate(
         detection (``nomp``).
     final_iterations : int
         Extra iterations once all K targets are detected (``nomp``).
+    max_iterations : int
+        Cap on the iterations of that final fit: frames whose cost still falls by more
+        than 1e-6 (relative) go on up to it (``nomp``; see ``_Model.joint_refine``).
     workers : int, optional
         Threads over blocks of :data:`FRAME_BLOCK` frames (a single block passes it to
         :mod:`scipy.fft` instead); negative values count back from the number of CPUs as in
@@ -383,7 +419,8 @@ def estimate(
     spectrum = code_spectrum(code)
     spectrum = spectrum if spectrum.ndim == 2 else spectrum[None]
     opts = dict(num_targets=K, refine=method == "nomp", grid=(m_tau, m_theta), newton_steps=newton_steps,
-                joint_iterations=joint_iterations, final_iterations=final_iterations)
+                joint_iterations=joint_iterations, final_iterations=final_iterations,
+                max_iterations=max_iterations)
     starts = range(0, F, FRAME_BLOCK)
     threads = _num_threads(workers, len(starts))
 
@@ -413,6 +450,7 @@ def estimate(
 
 
 def _sequential(y, spectrum, *, num_targets, refine, grid, newton_steps, joint_iterations, final_iterations,
+                max_iterations,
                 fft_workers):
     """Successive detection and cancellation on one block of frames.
 
@@ -454,9 +492,10 @@ def _sequential(y, spectrum, *, num_targets, refine, grid, newton_steps, joint_i
         # Re-fit every target found so far against the others before looking for the next:
         # a strong target biased by an undetected neighbour would otherwise leave a residual
         # peak stronger than a weak target (NOMP's cyclic step, done jointly).
-        n_iter = joint_iterations + (final_iterations if n == K else 0)
+        last = n == K
         nu[:, :n], u[:, :n], amp[:, :n], a[:, :n], b[:, :n], power = model.joint_refine(
-            y, nu[:, :n], u[:, :n], amp[:, :n], a[:, :n], b[:, :n], iterations=n_iter
+            y, nu[:, :n], u[:, :n], amp[:, :n], a[:, :n], b[:, :n],
+            iterations=joint_iterations + (final_iterations if last else 0), max_iterations=max_iterations if last else 0,
         )
         if n == K:
             return nu, u, amp, power

@@ -7,12 +7,13 @@ per-system estimates with several association or fusion rules.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
 from harness.localize.associate import ASSOCIATIONS, associate
-from harness.localize.estimate import DEFAULT_GRID, ESTIMATORS, Estimates, estimate
+from harness.localize.estimate import DEFAULT_GRID, ESTIMATORS, Estimates, _num_threads, estimate
 from harness.localize.fuse import FUSIONS, FusionInputs, fuse, parameter_covariances
 from harness.localize.geometry import bistatic_location, mono_location
 
@@ -84,6 +85,22 @@ class Localization:
     coop_xy: np.ndarray
 
 
+#: Frames per thread task of :func:`localize`: each task runs both estimators and the fusion,
+#: so the threads share no Python-level step (numpy releases the GIL only inside its loops).
+LOCALIZE_BLOCK = 256
+
+
+def _concat_estimates(parts: list[Estimates]) -> Estimates:
+    return Estimates(*(np.concatenate([getattr(p, f) for p in parts]) for f in
+                       ("delay_s", "doa_rad", "amplitude", "noise_var")))
+
+
+def _frames(x, sl: slice):
+    """Rows ``sl`` of a per-frame array, or ``x`` itself if it is shared by all frames."""
+    x = np.asarray(x)
+    return x[sl] if x.ndim >= 2 and x.shape[0] > 1 else x
+
+
 def _take(est: Estimates, idx: np.ndarray) -> Estimates:
     t = lambda x: np.take_along_axis(x, idx, axis=1)  # noqa: E731
     return Estimates(t(est.delay_s), t(est.doa_rad), t(est.amplitude), est.noise_var)
@@ -131,7 +148,26 @@ def localize(
     y_bi = np.asarray(y_bi)
     if y_mono.ndim != 3 or y_bi.ndim != 3 or y_mono.shape[:2] != y_bi.shape[:2]:
         raise ValueError(f"y_mono and y_bi must be (F, N, L) with equal F and N, got {y_mono.shape}, {y_bi.shape}")
-    N = y_mono.shape[1]
+    F, N = y_mono.shape[:2]
+    threads = _num_threads(options.workers, -(-F // LOCALIZE_BLOCK))
+    if threads > 1:
+        single = replace(options, workers=1)
+        bcast = np.broadcast_to(np.asarray(broadside_rad, dtype=float), (F,))
+
+        def task(i: int) -> Localization:
+            sl = slice(i, i + LOCALIZE_BLOCK)
+            return localize(
+                y_mono[sl], y_bi[sl], code_mono=_frames(code_mono, sl), code_bi=_frames(code_bi, sl),
+                bandwidth_hz=bandwidth_hz, radar_xy=_frames(radar_xy, sl), coop_xy=_frames(coop_xy, sl),
+                broadside_rad=bcast[sl], num_mono=num_mono, num_bi=num_bi, options=single,
+            )
+
+        with ThreadPoolExecutor(threads) as pool:
+            parts = list(pool.map(task, range(0, F, LOCALIZE_BLOCK)))
+        return Localization(
+            mono=_concat_estimates([p.mono for p in parts]), bi=_concat_estimates([p.bi for p in parts]),
+            **{f: np.concatenate([getattr(p, f) for p in parts]) for f in ("mono_xy", "bi_xy", "match", "coop_xy")},
+        )
     common = dict(bandwidth_hz=bandwidth_hz, method=options.estimator, grid=options.grid, workers=options.workers)
     est_r = estimate(y_mono, code_mono, num_targets=num_mono, **common)
     est_c = estimate(y_bi, code_bi, num_targets=num_bi, **common)
