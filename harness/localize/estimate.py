@@ -309,10 +309,12 @@ class _Model:
         touches the data. Converges quadratically where cyclic single-target passes crawl.
 
         Every frame takes ``iterations`` steps; up to ``max_iterations`` in all, a frame goes
-        on while its last step lowered the cost by more than ``rtol`` (relative). Near the
-        optimum the cost is ~ sigma^2 N L, so a 1e-6 decrease moves the parameters by about
-        sqrt(1e-6 N L) ~ 0.02 of their CRB standard deviation: statistically nothing, while
-        noise-free data converge to machine precision. Each frame's steps depend only on
+        on until a step is accepted that lowers the cost by less than ``rtol`` (relative; a
+        rejected step raises the damping and tries again). Near the optimum the cost is
+        ~ sigma^2 N L, so a 1e-5 decrease is a step of about sqrt(1e-5 N L) ~ 0.07 CRB
+        standard deviations, and LM converges quadratically from there; noise-free data
+        converge to machine precision. Close targets make the fit slow (many small accepted
+        steps), which is why the count adapts per frame. Each frame's steps depend only on
         its own data, so the results do not depend on the other frames of the batch.
 
         Returns the refined (nu, u, amp), their phase vectors (a, b) and the residual power
@@ -325,16 +327,16 @@ class _Model:
         for it in range(max(iterations, max_iterations)):
             if it < iterations:
                 state, decrease = self.lm_step(y, *state)
-                going &= decrease > rtol
+                going &= (decrease > rtol) | (decrease == 0.0)
                 continue
             idx = np.flatnonzero(going)
             if idx.size == 0:
                 break
-            # Only the frames still converging take the step (a handful, typically).
+            # Only the frames still converging take the step (a fraction, typically).
             sub, decrease = self.take(idx).lm_step(y[idx], *(x[idx] for x in state))
             for x, x_sub in zip(state, sub):
                 x[idx] = x_sub
-            going[idx] = decrease > rtol
+            going[idx] = (decrease > rtol) | (decrease == 0.0)
         nu, u, amp, a, b, _, cost, _ = state
         return nu, u, amp, a, b, cost
 
@@ -353,10 +355,11 @@ def estimate(
     num_targets: int,
     method: EstimatorName = "nomp",
     grid: tuple[int, int] | None = None,
-    newton_steps: int = 1,
+    newton_steps: int = 3,
     joint_iterations: int = 1,
     final_iterations: int = 1,
-    max_iterations: int = 8,
+    max_joint_iterations: int = 20,
+    max_iterations: int = 30,
     workers: int | None = None,
 ) -> Estimates:
     """Estimate K delays, DOAs and amplitudes per frame by successive cancellation.
@@ -383,9 +386,9 @@ def estimate(
         detection (``nomp``).
     final_iterations : int
         Extra iterations once all K targets are detected (``nomp``).
-    max_iterations : int
-        Cap on the iterations of that final fit: frames whose cost still falls by more
-        than 1e-6 (relative) go on up to it (``nomp``; see ``_Model.joint_refine``).
+    max_joint_iterations, max_iterations : int
+        Caps on the iterations of the fits after each detection and of the final fit:
+        frames not yet converged go on up to them (``nomp``; see ``_Model.joint_refine``).
     workers : int, optional
         Threads over blocks of :data:`FRAME_BLOCK` frames (a single block passes it to
         :mod:`scipy.fft` instead); negative values count back from the number of CPUs as in
@@ -420,7 +423,7 @@ def estimate(
     spectrum = spectrum if spectrum.ndim == 2 else spectrum[None]
     opts = dict(num_targets=K, refine=method == "nomp", grid=(m_tau, m_theta), newton_steps=newton_steps,
                 joint_iterations=joint_iterations, final_iterations=final_iterations,
-                max_iterations=max_iterations)
+                max_joint_iterations=max_joint_iterations, max_iterations=max_iterations)
     starts = range(0, F, FRAME_BLOCK)
     threads = _num_threads(workers, len(starts))
 
@@ -450,7 +453,7 @@ def estimate(
 
 
 def _sequential(y, spectrum, *, num_targets, refine, grid, newton_steps, joint_iterations, final_iterations,
-                max_iterations,
+                max_joint_iterations, max_iterations,
                 fft_workers):
     """Successive detection and cancellation on one block of frames.
 
@@ -495,7 +498,8 @@ def _sequential(y, spectrum, *, num_targets, refine, grid, newton_steps, joint_i
         last = n == K
         nu[:, :n], u[:, :n], amp[:, :n], a[:, :n], b[:, :n], power = model.joint_refine(
             y, nu[:, :n], u[:, :n], amp[:, :n], a[:, :n], b[:, :n],
-            iterations=joint_iterations + (final_iterations if last else 0), max_iterations=max_iterations if last else 0,
+            iterations=joint_iterations + (final_iterations if last else 0),
+            max_iterations=max_iterations if last else max_joint_iterations,
         )
         if n == K:
             return nu, u, amp, power
