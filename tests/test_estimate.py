@@ -121,3 +121,37 @@ def test_joint_normal_matrix_is_jtj(rng):
     normal = model.normal_matrix(amp, a, b)
     assert normal.shape == (F, 4 * K, 4 * K)
     np.testing.assert_allclose(normal, jtj, rtol=0, atol=1e-6 * np.abs(jtj).max())
+
+
+@pytest.mark.parametrize("sep_cells", [0.5, 0.7])
+def test_close_targets_reach_crb(sep_cells):
+    # Two targets closer than one resolution cell in both delay (1/L in nu) and angle (2/N
+    # in u), 20 dB: the joint fit converges slowly here, so it must run to convergence per
+    # frame; a fixed few steps stay ~1000x above the bound. Over T = 300 trials the ratio
+    # MSE/CRB of one scalar parameter has a relative std of about sqrt(2 / T) = 0.08, so
+    # [0.7, 1.4] is about 4 std either side of efficiency.
+    from harness.localize.bounds import param_crb
+
+    rng = np.random.default_rng(11)
+    T, nv = 300, 1e-2
+    code = random_code(rng, L)
+    nu = np.array([0.30, 0.30 + sep_cells / L])
+    u = np.array([0.1, 0.1 + sep_cells * 2 / N])
+    amp = np.array([1.0, 0.8]) * np.exp(2j * np.pi * rng.random((T, 2)))
+    tau, th = np.broadcast_to(nu / DF, (T, 2)), np.broadcast_to(np.arcsin(u), (T, 2))
+    y = observe(tau, th, amp, code, bandwidth_hz=B, num_antennas=N, noise_var=nv, rng=rng)
+    crb = param_crb(tau, th, amp, code, bandwidth_hz=B, num_antennas=N, noise_var=nv).mean(0)
+
+    def ratios(**kw):
+        e = estimate(y, code, bandwidth_hz=B, num_targets=2, **kw)
+        d, a = e.delay_s, e.doa_rad
+        # label estimates by the nearer true target (in CRB units)
+        cost = lambda d, a: ((d - tau) ** 2 / crb[:, 0, 0] + (a - th) ** 2 / crb[:, 1, 1]).sum(1)  # noqa: E731
+        swap = (cost(d[:, ::-1], a[:, ::-1]) < cost(d, a))[:, None]
+        d, a = np.where(swap, d[:, ::-1], d), np.where(swap, a[:, ::-1], a)
+        return np.concatenate([((d - tau) ** 2).mean(0) / crb[:, 0, 0], ((a - th) ** 2).mean(0) / crb[:, 1, 1]])
+
+    r = ratios()
+    assert np.all((r > 0.7) & (r < 1.4)), r
+    fixed = ratios(joint_iterations=2, final_iterations=2, max_joint_iterations=0, max_iterations=0)
+    assert np.all(fixed > 10), fixed  # the geometry is hard: what the convergence test buys
