@@ -14,7 +14,7 @@ import numpy as np
 
 from harness.localize.associate import ASSOCIATIONS, associate
 from harness.localize.estimate import DEFAULT_GRID, ESTIMATORS, Estimates, _num_threads, estimate
-from harness.localize.fuse import FUSIONS, FusionInputs, fuse, parameter_covariances
+from harness.localize.fuse import FUSIONS, FusionInputs, fuse, keep_mono_if_inconsistent, parameter_covariances
 from harness.localize.geometry import bistatic_location, mono_location
 
 __all__ = ["LocalizerOptions", "Localization", "localize", "combine", "PAPER_OPTIONS"]
@@ -210,16 +210,19 @@ def combine(
         idx = np.where(paired, match, 0)
         code_mono, code_bi = np.asarray(code_mono), np.asarray(code_bi)
         crb = dict(bandwidth_hz=bandwidth_hz, num_antennas=num_antennas)
-        cov_r = cov_c = None
+        cov_r = cov_c = keep_mono = None
         if fusion != "amplitude":  # eq. (29) needs no covariances
             cov_r = parameter_covariances(est_r, code_mono, **crb)
-            cov_c = np.take_along_axis(parameter_covariances(est_c, code_bi, **crb), idx[..., None, None], axis=1)
+            cov_c_all = parameter_covariances(est_c, code_bi, **crb)
+            cov_c = np.take_along_axis(cov_c_all, idx[..., None, None], axis=1)
+            keep_mono = keep_mono_if_inconsistent(xy_r, xy_c, est_r, est_c, cov_r, cov_c_all, match,
+                                                  radar_xy=radar_xy, coop_xy=coop_xy, broadside_rad=broadside)
         fused = fuse(
             FusionInputs(
                 xy_mono=xy_r, xy_bi=np.take_along_axis(xy_c, idx[..., None], axis=1), mono=est_r,
                 bi=_take(est_c, idx), radar_xy=radar_xy, coop_xy=coop_xy, broadside_rad=broadside,
                 code_mono=code_mono, code_bi=code_bi, param_cov_mono=cov_r, param_cov_bi=cov_c,
-                bandwidth_hz=bandwidth_hz, num_antennas=num_antennas,
+                bandwidth_hz=bandwidth_hz, num_antennas=num_antennas, keep_mono=keep_mono,
             ),
             method=fusion,
         )
