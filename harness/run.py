@@ -28,6 +28,7 @@ import platform
 import resource
 import sys
 import time
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -37,7 +38,7 @@ import pandas as pd
 from harness.config import Scenario
 from harness.frames import FrameBatch, choose_egos, concatenate_frames, make_frames, required_context_range_m
 from harness.io.results import FRAME_COLUMNS, TARGET_COLUMNS, CsvStream, write_json
-from harness.localize.estimate import Estimates, estimate
+from harness.localize.estimate import FRAME_BLOCK, Estimates, _num_threads, estimate
 from harness.localize.pipeline import LocalizerOptions, combine
 from harness.metrics import ErrorAccumulator, match_to_truth
 from harness.radar.signal import observe
@@ -118,27 +119,40 @@ def localize_frames(batch: FrameBatch, *, scenario: Scenario, options: Localizer
     # fewer, larger batches than grouping by the pair of counts; the pairs meet in combine().
     systems = (("mono", 0, batch.visible_mono, batch.delay_mono_s, batch.amp_mono),
                ("bi", 1, batch.visible_bi, batch.delay_bi_s, batch.amp_bi))
-    est = {}
+    est, tasks = {}, []
     for name, col, vis, delay, amp in systems:
         counts = vis.sum(1)
         kmax = int(counts.max(initial=0))
-        d = np.zeros((F, kmax))
-        th = np.zeros((F, kmax))
-        a = np.zeros((F, kmax), complex)
-        nv = np.zeros(F)
+        est[name] = (counts, np.zeros((F, kmax)), np.zeros((F, kmax)), np.zeros((F, kmax), complex), np.zeros(F))
         for k in np.unique(counts):
-            idx = np.flatnonzero(counts == k)
             if k == 0:
                 continue
+            idx = np.flatnonzero(counts == k)
             with profile("radar"):
                 _, (tau_k, th_k, amp_k) = _compact(vis[idx], k, delay[idx], batch.doa_rad[idx], amp[idx])
                 y = observe(tau_k, th_k, amp_k, codes[idx, col], bandwidth_hz=bw, num_antennas=N, noise_var=0.0,
                             rng=noise_rng) + noise[idx, col]
-            with profile("localization"):
-                e = estimate(y, codes[idx, col], bandwidth_hz=bw, num_targets=int(k), method=options.estimator,
-                             grid=options.grid, workers=options.workers)
-            d[idx, :k], th[idx, :k], a[idx, :k], nv[idx] = e.delay_s, e.doa_rad, e.amplitude, e.noise_var
-        est[name] = (counts, d, th, a, nv)
+            # Tasks of at most FRAME_BLOCK frames, so that groups of every size share the threads.
+            for i in range(0, idx.size, FRAME_BLOCK):
+                sl = slice(i, i + FRAME_BLOCK)
+                tasks.append((name, idx[sl], int(k), y[sl], codes[idx[sl], col]))
+    with profile("localization"):
+        threads = _num_threads(options.workers, len(tasks))
+
+        def run(task):
+            _, _, k, y, code = task
+            return estimate(y, code, bandwidth_hz=bw, num_targets=k, method=options.estimator, grid=options.grid,
+                            workers=1 if threads > 1 else options.workers)
+
+        # Every task is independent and per frame, so the results do not depend on the threads.
+        if threads > 1:
+            with ThreadPoolExecutor(threads) as pool:
+                results = list(pool.map(run, tasks))
+        else:
+            results = [run(t) for t in tasks]
+    for (name, idx, k, _, _), e in zip(tasks, results):
+        _, d, th, a, nv = est[name]
+        d[idx, :k], th[idx, :k], a[idx, :k], nv[idx] = e.delay_s, e.doa_rad, e.amplitude, e.noise_var
 
     pieces = []  # (frame index, method index, slot, est_xy, err)
     for (kr, kc), idx in batch.groups_by_counts().items():
