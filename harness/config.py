@@ -163,7 +163,7 @@ class LocalizerConfig:
     grid: tuple[int, int] | None = _f(None, "FFT search grid (M_tau, M_theta), at least "
                                             "(code_length, num_antennas); null = the "
                                             "estimator's default", ge=1)
-    association: str = _f("hungarian", "mono/bi association: exhaustive, greedy, hungarian",
+    association: str = _f("hungarian", "mono/bi association: exhaustive, greedy, hungarian, gnn",
                           method=True)
     fusion: str = _f("covariance", "fusion: amplitude (paper eq. 29), covariance, wls",
                      method=True)

@@ -71,3 +71,11 @@ def test_rectangular(kr, kc, rng):
 def test_unknown_method():
     with pytest.raises(ValueError, match="known: exhaustive, greedy, hungarian"):
         associate(np.zeros((1, 1, 2)), np.zeros((1, 1, 2)), method="nearest")
+
+
+def test_gnn_needs_a_cost_of_the_right_shape():
+    xy = np.zeros((2, 3, 2))
+    with pytest.raises(ValueError, match="needs a cost matrix"):
+        associate(xy, xy, method="gnn")
+    with pytest.raises(ValueError, match=r"cost must have shape \(2, 3, 3\)"):
+        associate(xy, xy, method="gnn", cost=np.zeros((2, 3)))

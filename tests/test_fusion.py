@@ -58,30 +58,21 @@ def test_gate_keeps_inconsistent_pairs_apart(rng):
     np.testing.assert_allclose(out, t, atol=1e-6)
 
 
-def test_inconsistent_pair_keeps_the_uncorroborated_slot_estimate():
-    # Two targets A, B seen by both systems, but the bi-static system replaced its estimate
-    # of B by a spurious one G, and the assignment paired mono A with G and mono B with bi A.
-    # Both pairs fail the gate. The bi-static covariances are the smaller ones, so the old
-    # rule (smaller covariance) would report bi A twice and G; the slot's mono estimates
-    # are corroborated (mono A by bi A), so both slots must keep mono.
-    from harness.localize.fuse import keep_mono_if_inconsistent
+def test_gnn_keeps_the_consistent_pair_that_distance_breaks_up():
+    # Targets A, B; the bi-static system replaced its estimate of B by a spurious one, G,
+    # placed so that the least total squared distance pairs mono A with G and mono B with
+    # bi A (eq. 28), breaking the consistent pair (A, A). The gated chi-square cost of
+    # ``gnn`` keeps (A, A): a pair beyond the gate costs the gate, whatever its distance.
+    from harness.localize.pipeline import combine
 
     radar, coop, b = np.zeros((1, 2)), np.array([[30.0, 0.0]]), np.zeros(1)
-    mono_t = np.array([[[15.0, 5.0], [25.0, -5.0]]])  # A, B
-    bi_t = np.array([[[15.0, 5.0], [40.0, 20.0]]])  # A, G
-    er = Estimates(delay_mono_s(mono_t, radar), doa_rad(mono_t, radar, b), np.ones((1, 2), complex), np.ones(1))
-    ec = Estimates(delay_bi_s(bi_t, radar, coop), doa_rad(bi_t, radar, b), np.ones((1, 2), complex), np.ones(1))
-    cov_r = np.broadcast_to(np.diag([1e-20, 1e-4]), (1, 2, 2, 2))
-    cov_c = np.broadcast_to(np.diag([1e-21, 1e-5]), (1, 2, 2, 2))
-    match = np.array([[1, 0]])
-    keep = keep_mono_if_inconsistent(mono_t, bi_t, er, ec, cov_r, cov_c, match, radar_xy=radar, coop_xy=coop,
-                                     broadside_rad=b)
-    assert keep.tolist() == [[True, True]]
-    # Nothing corroborated (the other system saw only G): the smaller covariance, bi, wins.
-    keep = keep_mono_if_inconsistent(mono_t[:, :1], bi_t[:, 1:], _take1(er), _take1(ec, 1), cov_r[:, :1],
-                                     cov_c[:, :1], np.array([[0]]), radar_xy=radar, coop_xy=coop, broadside_rad=b)
-    assert keep.tolist() == [[False]]
-
-
-def _take1(e, i=0):
-    return Estimates(e.delay_s[:, i : i + 1], e.doa_rad[:, i : i + 1], e.amplitude[:, i : i + 1], e.noise_var)
+    mono_t = np.array([[[15.0, 5.0], [16.0, 9.0]]])  # A, B
+    bi_t = np.array([[[15.0, 5.0], [14.5, 1.5]]])  # A, G
+    est = lambda tau, t: Estimates(tau, doa_rad(t, radar, b), np.full((1, 2), 10.0 + 0j), np.ones(1))  # noqa: E731
+    er, ec = est(delay_mono_s(mono_t, radar), mono_t), est(delay_bi_s(bi_t, radar, coop), bi_t)
+    kw = dict(radar_xy=radar, coop_xy=coop, broadside_rad=b, code_mono=random_code(np.random.default_rng(1), 50),
+              code_bi=random_code(np.random.default_rng(2), 50), bandwidth_hz=150e6, num_antennas=10)
+    assert combine(er, ec, association="hungarian", **kw).match.tolist() == [[1, 0]]
+    loc = combine(er, ec, association="gnn", **kw)
+    assert loc.match.tolist() == [[0, 1]]
+    np.testing.assert_allclose(loc.coop_xy[0, 0], mono_t[0, 0], atol=1e-6)

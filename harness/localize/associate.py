@@ -7,6 +7,8 @@ the total squared distance between paired estimates (eq. 28 squared, same minimi
 
 - ``exhaustive``: all ``Kc! / (Kc - Kr)!`` assignments (eq. 28), vectorized over frames.
 - ``greedy``: mono estimates strongest first, each takes its nearest unused bi estimate.
+- ``gnn``: global nearest neighbour, the optimal assignment on the pairs' chi-square
+  distance under their error covariances, capped at the gate (the caller's ``cost``).
 - ``hungarian``: the optimal assignment by :func:`scipy.optimize.linear_sum_assignment`,
   equal to ``exhaustive`` in cost, polynomial in K; for a few targets (at most
   :data:`SMALL_ASSIGNMENTS` assignments) it enumerates them, which is faster.
@@ -89,10 +91,13 @@ ASSOCIATIONS: dict[str, Callable[[np.ndarray], np.ndarray]] = {
     "exhaustive": _exhaustive,
     "greedy": _greedy,
     "hungarian": _hungarian,
+    "gnn": _hungarian,  # on the caller's cost: the gated Mahalanobis distance
 }
+#: Methods that need the caller's cost matrix (``associate(..., cost=...)``).
+COST_ASSOCIATIONS = ("gnn",)
 
 
-def associate(loc_mono, loc_bi, *, method: str = "hungarian") -> np.ndarray:
+def associate(loc_mono, loc_bi, *, method: str = "hungarian", cost=None) -> np.ndarray:
     """Pair mono-static with bi-static location estimates.
 
     Parameters
@@ -101,7 +106,13 @@ def associate(loc_mono, loc_bi, *, method: str = "hungarian") -> np.ndarray:
         Mono-static estimates, strongest first (the order ``greedy`` uses), metres.
     loc_bi : array_like, shape (F, Kc, 2)
         Bi-static estimates, metres.
-    method : {"exhaustive", "greedy", "hungarian"}
+    method : {"exhaustive", "greedy", "hungarian", "gnn"}
+        ``gnn`` (global nearest neighbour) is the optimal assignment on ``cost``.
+    cost : array_like, shape (F, Kr, Kc), optional
+        Pair costs in place of the squared distances; required by ``gnn``, where it is the
+        pairs' chi-square distance capped at the gate
+        (:func:`harness.localize.fuse.pair_chi2`), so that a pair beyond the gate costs
+        as much as no pair and cannot pull a consistent pair apart.
 
     Returns
     -------
@@ -119,4 +130,10 @@ def associate(loc_mono, loc_bi, *, method: str = "hungarian") -> np.ndarray:
     F, kr, kc = loc_mono.shape[0], loc_mono.shape[1], loc_bi.shape[1]
     if kr == 0 or kc == 0:
         return np.full((F, kr), -1)
-    return ASSOCIATIONS[method](pair_cost(loc_mono, loc_bi))
+    if cost is None and method in COST_ASSOCIATIONS:
+        raise ValueError(f"association {method!r} needs a cost matrix")
+    if cost is not None:
+        cost = np.asarray(cost, dtype=float)
+        if cost.shape != (F, kr, kc):
+            raise ValueError(f"cost must have shape ({F}, {kr}, {kc}), got {cost.shape}")
+    return ASSOCIATIONS[method](pair_cost(loc_mono, loc_bi) if cost is None else cost)

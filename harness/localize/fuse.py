@@ -12,9 +12,8 @@ Each method maps the paired estimates of F frames to one location per pair:
   formula (eq. 23 or the ellipse) at the estimate; fused by inverse covariances,
   ``x = (C_r^-1 + C_c^-1)^-1 (C_r^-1 x_r + C_c^-1 x_c)``. A pair whose difference is
   implausible under ``C_r + C_c`` (chi-square above :data:`GATE_CHI2`) is not one target:
-  it keeps one single-system estimate instead of an average of two different objects: the
-  one not explained by another estimate of the other system, else the one with the
-  smaller covariance (:func:`keep_mono_if_inconsistent`).
+  it keeps the single-system estimate with the smaller covariance instead of an average of
+  two different objects.
 - ``wls``: one location fitted to both delays and both angles,
   ``min_x sum_s (z_s - h_s(x))^T C_param,s^-1 (z_s - h_s(x))`` over each system's
   ``z_s = (tau_s, theta_s)``, by
@@ -35,7 +34,7 @@ from harness.localize.estimate import Estimates
 from harness.localize.geometry import delay_bi_s, delay_mono_s, doa_rad
 from harness.radar.waveform import SPEED_OF_LIGHT_M_S as C0
 
-__all__ = ["FUSIONS", "FusionInputs", "fuse", "keep_mono_if_inconsistent", "parameter_covariances"]
+__all__ = ["FUSIONS", "FusionInputs", "fuse", "pair_chi2", "parameter_covariances", "GATE_CHI2"]
 
 
 @dataclass(frozen=True)
@@ -73,7 +72,6 @@ class FusionInputs:
     param_cov_bi: np.ndarray | None
     bandwidth_hz: float
     num_antennas: int
-    keep_mono: np.ndarray | None = None
 
 
 def _amplitude(inp: FusionInputs) -> np.ndarray:
@@ -158,46 +156,27 @@ def _location_covariances(inp: FusionInputs):
     ]
 
 
-def keep_mono_if_inconsistent(xy_mono, xy_bi, mono: Estimates, bi: Estimates, param_cov_mono, param_cov_bi, match,
-                              *, radar_xy, coop_xy, broadside_rad) -> np.ndarray:
-    """Which estimate an inconsistent pair keeps: True for mono-static, False for bi-static.
-
-    A pair that fails the gate holds two different objects: an assignment went wrong,
-    typically because one system merged two close targets and spent an estimate on noise.
-    If either estimate is consistent with some other estimate of the other system, its
-    object lives in that other pairing, and the slot keeps its own (mono-static) estimate,
-    so no object is reported twice. Only a pair neither of whose estimates is corroborated
-    falls back to the one with the smaller covariance.
+def pair_chi2(xy_mono, xy_bi, mono: Estimates, bi: Estimates, param_cov_mono, param_cov_bi, *, radar_xy, coop_xy,
+              broadside_rad) -> np.ndarray:
+    """Mahalanobis distance of every mono/bi pair, ``d^T (C_r + C_c)^-1 d``, shape (F, Kr, Kc).
 
     Parameters
     ----------
     xy_mono : (F, Kr, 2); xy_bi : (F, Kc, 2)
-        All estimates of each system (not only the paired ones).
+        All location estimates of each system, metres.
     mono, bi : Estimates
         Shapes (F, Kr) and (F, Kc).
     param_cov_mono, param_cov_bi : (F, Kr, 2, 2), (F, Kc, 2, 2)
         (delay, DOA) covariances (:func:`parameter_covariances`).
-    match : (F, Kr) int
-        Bi-static index paired with each mono-static estimate, -1 if none.
+    radar_xy, coop_xy : (F, 2); broadside_rad : (F,)
 
-    Returns
-    -------
-    ndarray of bool, shape (F, Kr)
+    Chi-square with 2 degrees of freedom for a pair that is one
+    target; the ``gnn`` association minimises its sum, capped at :data:`GATE_CHI2`.
     """
     c_r, _ = _location_cov(param_cov_mono, _mono_jacobian(mono, broadside_rad))
     c_c, _ = _location_cov(param_cov_bi, _bi_jacobian(bi, radar_xy, coop_xy, broadside_rad))
     d = xy_mono[:, :, None, :] - xy_bi[:, None, :, :]  # (F, Kr, Kc, 2)
-    ok = np.einsum("fijk,fijkl,fijl->fij", d, _inv2(c_r[:, :, None] + c_c[:, None, :]), d) <= GATE_CHI2
-    F, kr, kc = ok.shape
-    j = np.maximum(match, 0)
-    paired = np.zeros((F, kr, kc), dtype=bool)
-    np.put_along_axis(paired, j[..., None], (match >= 0)[..., None], axis=2)
-    others = ok & ~paired
-    # bi j explains another mono estimate; mono i explains another bi estimate
-    bi_elsewhere = np.take_along_axis(others.any(axis=1), j, axis=1)
-    mono_elsewhere = others.any(axis=2)
-    smaller = np.trace(c_r, axis1=-2, axis2=-1) <= np.take_along_axis(np.trace(c_c, axis1=-2, axis2=-1), j, axis=1)
-    return bi_elsewhere | mono_elsewhere | smaller
+    return np.einsum("fijk,fijkl,fijl->fij", d, _inv2(c_r[:, :, None] + c_c[:, None, :]), d)
 
 
 #: Chi-square quantile (2 degrees of freedom, 99.9 %) beyond which a mono/bi pair is taken
@@ -209,8 +188,8 @@ def _covariance_fused(inp: FusionInputs):
     """Inverse-covariance fusion, the pair's consistency, and the fallback for inconsistent pairs.
 
     Returns the fused locations (F, P, 2), a mask (F, P) of pairs whose difference is
-    within :data:`GATE_CHI2` of its covariance ``C_r + C_c``, the single-system estimate an
-    inconsistent pair keeps (``inp.keep_mono``, else the smaller covariance trace; (F, P, 2)), and each system's parameter weights
+    within :data:`GATE_CHI2` of its covariance ``C_r + C_c``, the single-system estimate
+    with the smaller covariance trace (F, P, 2), and each system's parameter weights
     (inverse (delay, DOA) covariances, (F, P, 2, 2)).
     """
     (c_r, w_r), (c_c, w_c) = _location_covariances(inp)
@@ -219,10 +198,8 @@ def _covariance_fused(inp: FusionInputs):
     fused = np.einsum("fpij,fpj->fpi", _inv2(i_r + i_c), rhs)
     d = inp.xy_mono - inp.xy_bi
     chi2 = np.einsum("fpi,fpij,fpj->fp", d, _inv2(c_r + c_c), d)
-    keep_mono = inp.keep_mono
-    if keep_mono is None:
-        keep_mono = np.trace(c_r, axis1=-2, axis2=-1) <= np.trace(c_c, axis1=-2, axis2=-1)
-    single = np.where(keep_mono[..., None], inp.xy_mono, inp.xy_bi)
+    better_mono = np.trace(c_r, axis1=-2, axis2=-1) <= np.trace(c_c, axis1=-2, axis2=-1)
+    single = np.where(better_mono[..., None], inp.xy_mono, inp.xy_bi)
     return fused, chi2 <= GATE_CHI2, single, (w_r, w_c)
 
 

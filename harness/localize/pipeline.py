@@ -12,9 +12,9 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from harness.localize.associate import ASSOCIATIONS, associate
+from harness.localize.associate import ASSOCIATIONS, COST_ASSOCIATIONS, associate
 from harness.localize.estimate import DEFAULT_GRID, ESTIMATORS, Estimates, _num_threads, estimate
-from harness.localize.fuse import FUSIONS, FusionInputs, fuse, keep_mono_if_inconsistent, parameter_covariances
+from harness.localize.fuse import FUSIONS, GATE_CHI2, FusionInputs, fuse, pair_chi2, parameter_covariances
 from harness.localize.geometry import bistatic_location, mono_location
 
 __all__ = ["LocalizerOptions", "Localization", "localize", "combine", "PAPER_OPTIONS"]
@@ -204,25 +204,28 @@ def combine(
     broadside = np.broadcast_to(np.asarray(broadside_rad, dtype=float), (F,))
     xy_r = mono_location(est_r.delay_s, est_r.doa_rad, radar_xy, broadside)
     xy_c = bistatic_location(est_c.delay_s, est_c.doa_rad, radar_xy, coop_xy, broadside)
-    match = associate(xy_r, xy_c, method=association)
+    cov_r = cov_c = None
+    code_mono, code_bi = np.asarray(code_mono), np.asarray(code_bi)
+    if kr and kc and (fusion != "amplitude" or association in COST_ASSOCIATIONS):  # eq. (29) needs no covariances
+        crb = dict(bandwidth_hz=bandwidth_hz, num_antennas=num_antennas)
+        cov_r = parameter_covariances(est_r, code_mono, **crb)
+        cov_c_all = parameter_covariances(est_c, code_bi, **crb)
+        geo = dict(radar_xy=radar_xy, coop_xy=coop_xy, broadside_rad=broadside)
+    cost = None
+    if kr and kc and association in COST_ASSOCIATIONS:
+        cost = np.minimum(pair_chi2(xy_r, xy_c, est_r, est_c, cov_r, cov_c_all, **geo), GATE_CHI2)
+    match = associate(xy_r, xy_c, method=association, cost=cost)
     paired = match >= 0
     if kr and kc:
         idx = np.where(paired, match, 0)
-        code_mono, code_bi = np.asarray(code_mono), np.asarray(code_bi)
-        crb = dict(bandwidth_hz=bandwidth_hz, num_antennas=num_antennas)
-        cov_r = cov_c = keep_mono = None
-        if fusion != "amplitude":  # eq. (29) needs no covariances
-            cov_r = parameter_covariances(est_r, code_mono, **crb)
-            cov_c_all = parameter_covariances(est_c, code_bi, **crb)
+        if cov_r is not None:
             cov_c = np.take_along_axis(cov_c_all, idx[..., None, None], axis=1)
-            keep_mono = keep_mono_if_inconsistent(xy_r, xy_c, est_r, est_c, cov_r, cov_c_all, match,
-                                                  radar_xy=radar_xy, coop_xy=coop_xy, broadside_rad=broadside)
         fused = fuse(
             FusionInputs(
                 xy_mono=xy_r, xy_bi=np.take_along_axis(xy_c, idx[..., None], axis=1), mono=est_r,
                 bi=_take(est_c, idx), radar_xy=radar_xy, coop_xy=coop_xy, broadside_rad=broadside,
                 code_mono=code_mono, code_bi=code_bi, param_cov_mono=cov_r, param_cov_bi=cov_c,
-                bandwidth_hz=bandwidth_hz, num_antennas=num_antennas, keep_mono=keep_mono,
+                bandwidth_hz=bandwidth_hz, num_antennas=num_antennas,
             ),
             method=fusion,
         )
