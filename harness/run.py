@@ -38,7 +38,7 @@ import pandas as pd
 from harness.config import Scenario
 from harness.frames import FrameBatch, choose_egos, concatenate_frames, make_frames, required_context_range_m
 from harness.io.results import FRAME_COLUMNS, TARGET_COLUMNS, CsvStream, write_json
-from harness.localize.estimate import FRAME_BLOCK, Estimates, _num_threads, estimate
+from harness.localize.estimate import FRAME_BLOCK, Estimates, estimate, resolve_threads
 from harness.localize.pipeline import LocalizerOptions, combine
 from harness.metrics import ErrorAccumulator, match_to_truth
 from harness.radar.signal import observe
@@ -137,7 +137,7 @@ def localize_frames(batch: FrameBatch, *, scenario: Scenario, options: Localizer
                 sl = slice(i, i + FRAME_BLOCK)
                 tasks.append((name, idx[sl], int(k), y[sl], codes[idx[sl], col]))
     with profile("localization"):
-        threads = _num_threads(options.workers, len(tasks))
+        threads = resolve_threads(options.workers, len(tasks))
 
         def run(task):
             _, _, k, y, code = task

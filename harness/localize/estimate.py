@@ -34,7 +34,7 @@ import scipy.fft
 
 from harness.radar.waveform import code_spectrum
 
-__all__ = ["Estimates", "estimate", "ESTIMATORS", "DEFAULT_GRID"]
+__all__ = ["Estimates", "estimate", "ESTIMATORS", "DEFAULT_GRID", "FRAME_BLOCK", "resolve_threads"]
 
 EstimatorName = Literal["fft", "nomp"]
 ESTIMATORS: tuple[str, ...] = ("fft", "nomp")
@@ -75,7 +75,7 @@ def _grid_to_params(idx_tau, idx_theta, m_tau: int, m_theta: int):
     return nu, -2.0 * f
 
 
-def _num_threads(workers: int | None, blocks: int) -> int:
+def resolve_threads(workers: int | None, blocks: int) -> int:
     """Threads for ``blocks`` blocks of frames: ``workers`` (negative counts back from the
     number of CPUs, as in :mod:`scipy.fft`), None for all CPUs, never more than ``blocks``."""
     cpus = os.cpu_count() or 1
@@ -425,7 +425,7 @@ def estimate(
                 joint_iterations=joint_iterations, final_iterations=final_iterations,
                 max_joint_iterations=max_joint_iterations, max_iterations=max_iterations)
     starts = range(0, F, FRAME_BLOCK)
-    threads = _num_threads(workers, len(starts))
+    threads = resolve_threads(workers, len(starts))
 
     def block(i: int):
         codes = spectrum if len(spectrum) == 1 else spectrum[i : i + FRAME_BLOCK]

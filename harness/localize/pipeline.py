@@ -13,7 +13,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from harness.localize.associate import ASSOCIATIONS, COST_ASSOCIATIONS, associate
-from harness.localize.estimate import DEFAULT_GRID, ESTIMATORS, Estimates, _num_threads, estimate
+from harness.localize.estimate import DEFAULT_GRID, ESTIMATORS, Estimates, estimate, resolve_threads
 from harness.localize.fuse import FUSIONS, GATE_CHI2, FusionInputs, fuse, pair_chi2, parameter_covariances
 from harness.localize.geometry import bistatic_location, mono_location
 
@@ -149,7 +149,7 @@ def localize(
     if y_mono.ndim != 3 or y_bi.ndim != 3 or y_mono.shape[:2] != y_bi.shape[:2]:
         raise ValueError(f"y_mono and y_bi must be (F, N, L) with equal F and N, got {y_mono.shape}, {y_bi.shape}")
     F, N = y_mono.shape[:2]
-    threads = _num_threads(options.workers, -(-F // LOCALIZE_BLOCK))
+    threads = resolve_threads(options.workers, -(-F // LOCALIZE_BLOCK))
     if threads > 1:
         single = replace(options, workers=1)
         bcast = np.broadcast_to(np.asarray(broadside_rad, dtype=float), (F,))
