@@ -123,6 +123,37 @@ def test_joint_normal_matrix_is_jtj(rng):
     np.testing.assert_allclose(normal, jtj, rtol=0, atol=1e-6 * np.abs(jtj).max())
 
 
+@pytest.mark.parametrize("per_frame_codes", [False, True])
+def test_lm_point_equals_explicit_residual(rng, per_frame_codes):
+    """The fit's residual-free terms equal those of the explicit residual r = y - sum_k a_k h_k.
+
+    ``point`` expands ``||r||^2`` and ``c^H r`` into data projections minus Gram terms; the
+    expansion is exact algebra, so they agree to rounding: 1e-10 relative to ``||y||^2``
+    (the cost) and to the largest projection (the gradient terms).
+    """
+    from harness.localize.estimate import _Model
+    from harness.radar.waveform import code_spectrum
+
+    F, K, n, l = 3, 3, 10, 50
+    code = random_code(rng, l, size=(F,) if per_frame_codes else ())
+    s = code_spectrum(code)
+    model = _Model(s if s.ndim == 2 else s[None], n, l)
+    nu, u = rng.random((F, K)), rng.uniform(-1, 1, (F, K))
+    amp = rng.normal(size=(F, K)) + 1j * rng.normal(size=(F, K))
+    y = rng.normal(size=(F, n, l)) + 1j * rng.normal(size=(F, n, l))
+    z = model.s.conj()[:, None, :] * y
+    _, _, q, cost = model.point(z, np.sum(np.abs(y) ** 2, axis=(1, 2)), nu, u, amp)
+
+    a, b = model.phases(nu, u)
+    r = model.residual(y, amp, a, b)
+    h = a.conj()[:, :, :, None] * (b.conj() * model.s[:, None, :])[:, :, None, :]  # (F, K, n, l)
+    cols = [h, h * (2 * np.pi * np.arange(l)), h * (np.pi * np.arange(n))[:, None]]
+    q_ref = np.stack([np.einsum("fkpl,fpl->fk", c.conj(), r) for c in cols], axis=1)
+    cost_ref = np.sum(np.abs(r) ** 2, axis=(1, 2))
+    np.testing.assert_allclose(cost, cost_ref, rtol=0, atol=1e-10 * np.sum(np.abs(y) ** 2))
+    np.testing.assert_allclose(q, q_ref, rtol=0, atol=1e-10 * np.abs(q_ref).max())
+
+
 @pytest.mark.parametrize("sep_cells", [0.5, 0.7])
 def test_close_targets_reach_crb(sep_cells):
     # Two targets closer than one resolution cell in both delay (1/L in nu) and angle (2/N

@@ -97,6 +97,14 @@ def _cis_powers(x, n: int) -> np.ndarray:
     ``m eps``, below 1e-13 rad for the sizes used here.
     """
     x = np.asarray(x, dtype=float)
+    if n > 16:
+        # m = q r + s: exp(j m x) = exp(j q r x) exp(j s x) from two short recurrences and
+        # one vectorized outer product; numpy's cumprod is a scalar loop, 4x slower at n = 50.
+        r = next((d for d in range(int(np.sqrt(n)), 1, -1) if n % d == 0), int(np.ceil(np.sqrt(n))))
+        lo = _cis_powers(x, r)
+        hi = _cis_powers(r * x, -(-n // r))
+        out = (hi[..., :, None] * lo[..., None, :]).reshape(x.shape + (-1,))
+        return out if out.shape[-1] == n else np.ascontiguousarray(out[..., :n])
     out = np.empty(x.shape + (n,), dtype=complex)
     out[..., 0] = 1.0
     if n > 1:
@@ -156,7 +164,7 @@ class _Model:
         # Gram factor weights (pi p)^m and w_l (2 pi l)^m: the derivative scales folded in
         self._p_pow = (np.pi * self.p) ** np.arange(3)[:, None]  # (3, N)
         self._wl_pow = self.w[:, None, :] * (2 * np.pi * self.l) ** np.arange(3)[:, None]  # (F or 1, 3, L)
-        self._s_l = self.s.conj()[:, :, None] * (2 * np.pi * self.l[:, None]) ** np.arange(2)  # (F or 1, L, 2)
+        self._l_pow = ((2 * np.pi * self.l[:, None]) ** np.arange(2)).astype(complex)  # (L, 2)
 
     def phases(self, nu, u):
         """A_p = exp(j pi p u), B_l = exp(j 2 pi l nu): shapes (..., N), (..., L)."""
@@ -239,8 +247,12 @@ class _Model:
 
         Parameters are ordered type-major, ``(Re a_1..K, Im a_1..K, nu_1..K, u_1..K)``.
         """
+        return self._normal(amp, *self.gram_factors(a, b))
+
+    @staticmethod
+    def _normal(amp, ap, bl) -> np.ndarray:
+        """:meth:`normal_matrix` from the Gram factors ``ap``, ``bl`` of :meth:`gram_factors`."""
         F, K = amp.shape
-        ap, bl = self.gram_factors(a, b)
         # Jacobian columns h_k, j h_k, -j a_k (2 pi l) h_k, -j a_k (pi p) h_k: three complex
         # column types, whose Gram blocks (products of the factors) give every real block.
         # Only the upper blocks are computed; the lower ones are their transposes.
@@ -266,22 +278,47 @@ class _Model:
         """The model of frames ``idx`` (itself when all frames share one code)."""
         return self if len(self.s) == 1 else _Model(self.s[idx], len(self.p), len(self.l))
 
-    def lm_step(self, y, nu, u, amp, a, b, r, cost, lam):
+    def point(self, z, yy, nu, u, amp):
+        """What one LM step needs at (nu, u, amp), without forming the (F, N, L) residual.
+
+        With ``r = y - sum_j amp_j h_j``, every data term is a projection of the de-spread
+        data ``z`` minus a Gram term: ``c^H r = c^H y - sum_j (c^H h_j) amp_j`` for the
+        Jacobian columns c, and ``||r||^2 = ||y||^2 - 2 Re(amp^H H^H y) + amp^H G amp``.
+        One (F, 2 K, N) x (F, N, L) product per step touches the data, where an explicit
+        residual costs two, a subtraction and a copy. The cost loses digits to cancellation
+        (~1e-16 ||y||^2 absolute), far below the noise power of any noisy frame; it only
+        decides whether a step is accepted.
+
+        Returns ``(ap, bl, q, cost)``: the Gram factors, ``q`` (F, 3, K) holding ``h_k^H r``,
+        ``((2 pi l) h_k)^H r`` and ``((pi p) h_k)^H r``, and the cost (F,).
+        """
+        F, K = nu.shape
+        a, b = self.phases(nu, u)
+        ap, bl = self.gram_factors(a, b)
+        # Antenna sums first (one product for A and pi p A), then both bin sums at once.
+        az = np.concatenate([a, a * (np.pi * self.p)], axis=1) @ z  # (F, 2K, L)
+        az.reshape(F, 2, K, -1)[...] *= b[:, None]
+        qy = az @ self._l_pow  # (F, 2K, 2)
+        # Gram terms (c^H h_j) amp_j for the three column types, in one product
+        gram = np.stack([ap[:, 0] * bl[:, 0], ap[:, 0] * bl[:, 1], ap[:, 1] * bl[:, 0]], axis=1)
+        g_amp = (gram @ amp[:, None, :, None])[..., 0]  # (F, 3, K)
+        hy = qy[:, :K, 0]
+        cost = yy - 2 * np.einsum("fk,fk->f", amp.conj(), hy).real + np.einsum("fk,fk->f", amp.conj(), g_amp[:, 0]).real
+        q = np.stack([hy, qy[:, :K, 1], qy[:, K:, 0]], axis=1) - g_amp
+        return ap, bl, q, cost
+
+    def lm_step(self, z, yy, nu, u, amp, ap, bl, q, cost, lam):
         """One Levenberg-Marquardt step of :meth:`joint_refine` on every frame given.
 
-        Returns the new state (nu, u, amp, a, b, r, cost, lam) and the relative cost
+        Returns the new state (nu, u, amp, ap, bl, q, cost, lam) and the relative cost
         decrease per frame (0 where the step was rejected).
         """
         F, K = nu.shape
-        # h_k^H r, ((2 pi l) h_k)^H r and ((pi p) h_k)^H r: antenna sums first (one
-        # product for A and pi p A), then both bin sums in one product
-        ar = np.concatenate([a, a * (np.pi * self.p)], axis=1) @ r  # (F, 2K, L)
-        ar.reshape(F, 2, K, -1)[...] *= b[:, None]
-        q = ar @ self._s_l  # (F, 2K, 2)
-        q00, q01, q10 = q[:, :K, 0], q[:, :K, 1], q[:, K:, 0]
         # Re(column^H r) for the columns h, j h, -j a (2 pi l) h, -j a (pi p) h
-        grad = np.concatenate([q00.real, q00.imag, -(amp.conj() * q01).imag, -(amp.conj() * q10).imag], axis=1)
-        damped = self.normal_matrix(amp, a, b)
+        grad = np.concatenate(
+            [q[:, 0].real, q[:, 0].imag, -(amp.conj() * q[:, 1]).imag, -(amp.conj() * q[:, 2]).imag], axis=1
+        )
+        damped = self._normal(amp, ap, bl)
         diag = np.diagonal(damped, axis1=1, axis2=2).copy()
         # Marquardt scaling, plus a tiny ridge for degenerate columns (a zero amplitude),
         # added in place on the diagonal
@@ -289,56 +326,56 @@ class _Model:
         step = np.linalg.solve(damped, grad[..., None])[..., 0].reshape(F, 4, K)
         amp_new = amp + step[:, 0] + 1j * step[:, 1]
         nu_new, u_new = _wrap(nu + step[:, 2], u + step[:, 3])
-        a_new, b_new = self.phases(nu_new, u_new)
-        r_new = self.residual(y, amp_new, a_new, b_new)
-        cost_new = _power(r_new)
+        ap_new, bl_new, q_new, cost_new = self.point(z, yy, nu_new, u_new, amp_new)
         ok = cost_new < cost
-        decrease = np.where(ok, (cost - cost_new) / np.maximum(cost, np.finfo(float).tiny), 0.0)
+        decrease = np.where(ok, (cost - cost_new) / np.maximum(np.abs(cost), np.finfo(float).tiny), 0.0)
+        k1, k3 = ok[:, None], ok[:, None, None]
         return (
-            np.where(ok[:, None], nu_new, nu), np.where(ok[:, None], u_new, u), np.where(ok[:, None], amp_new, amp),
-            np.where(ok[:, None, None], a_new, a), np.where(ok[:, None, None], b_new, b),
-            np.where(ok[:, None, None], r_new, r), np.where(ok, cost_new, cost), np.where(ok, lam / 10, lam * 10),
+            np.where(k1, nu_new, nu), np.where(k1, u_new, u), np.where(k1, amp_new, amp),
+            np.where(ok[:, None, None, None], ap_new, ap), np.where(ok[:, None, None, None], bl_new, bl),
+            np.where(k3, q_new, q), np.where(ok, cost_new, cost), np.where(ok, lam / 10, lam * 10),
         ), decrease
 
-    def joint_refine(self, y, nu, u, amp, a, b, *, iterations: int, max_iterations: int = 0, rtol: float = 1e-5):
+    def joint_refine(self, y, nu, u, amp, *, iterations: int, max_iterations: int = 0, rtol: float = 1e-5):
         """Levenberg-Marquardt on all K targets at once: min ||y - sum_k a_k h_k(nu_k, u_k)||^2.
 
         The real parameters per target are (Re a, Im a, nu, u). Every Jacobian column is
         ``c p^mp l^ml h_k`` for small powers (mp, ml), so the normal matrix factors into
         antenna sums times frequency sums (O(K^2 (N + L)) per frame) and only the gradient
-        touches the data. Converges quadratically where cyclic single-target passes crawl.
+        touches the data (:meth:`point`). Converges quadratically where cyclic
+        single-target passes crawl.
 
         Every frame takes ``iterations`` steps; up to ``max_iterations`` in all, a frame goes
         on until a step is accepted that lowers the cost by less than ``rtol`` (relative; a
         rejected step raises the damping and tries again). Near the optimum the cost is
         ~ sigma^2 N L, so a 1e-5 decrease is a step of about sqrt(1e-5 N L) ~ 0.07 CRB
-        standard deviations, and LM converges quadratically from there; noise-free data
-        converge to machine precision. Close targets make the fit slow (many small accepted
-        steps), which is why the count adapts per frame. Each frame's steps depend only on
-        its own data, so the results do not depend on the other frames of the batch.
+        standard deviations, and LM converges quadratically from there. Close targets make
+        the fit slow (many small accepted steps), which is why the count adapts per frame.
+        Each frame's steps depend only on its own data, so the results do not depend on the
+        other frames of the batch.
 
-        Returns the refined (nu, u, amp), their phase vectors (a, b) and the residual power
-        ``||r||^2`` per frame.
+        Returns the refined (nu, u, amp) and their phase vectors (a, b).
         """
         F, K = nu.shape
-        r = self.residual(y, amp, a, b)
-        state = [nu, u, amp, a, b, r, _power(r), np.full(F, 1e-3)]
+        z = self.s.conj()[:, None, :] * y
+        yy = _power(y)
+        state = [nu, u, amp, *self.point(z, yy, nu, u, amp), np.full(F, 1e-3)]
         going = np.ones(F, dtype=bool)
         for it in range(max(iterations, max_iterations)):
             if it < iterations:
-                state, decrease = self.lm_step(y, *state)
+                state, decrease = self.lm_step(z, yy, *state)
                 going &= (decrease > rtol) | (decrease == 0.0)
                 continue
             idx = np.flatnonzero(going)
             if idx.size == 0:
                 break
             # Only the frames still converging take the step (a fraction, typically).
-            sub, decrease = self.take(idx).lm_step(y[idx], *(x[idx] for x in state))
+            sub, decrease = self.take(idx).lm_step(z[idx], yy[idx], *(x[idx] for x in state))
             for x, x_sub in zip(state, sub):
                 x[idx] = x_sub
             going[idx] = (decrease > rtol) | (decrease == 0.0)
-        nu, u, amp, a, b, _, cost, _ = state
-        return nu, u, amp, a, b, cost
+        nu, u, amp = state[:3]
+        return (nu, u, amp, *self.phases(nu, u))
 
 
 def _power(x) -> np.ndarray:
@@ -496,13 +533,14 @@ def _sequential(y, spectrum, *, num_targets, refine, grid, newton_steps, joint_i
         # a strong target biased by an undetected neighbour would otherwise leave a residual
         # peak stronger than a weak target (NOMP's cyclic step, done jointly).
         last = n == K
-        nu[:, :n], u[:, :n], amp[:, :n], a[:, :n], b[:, :n], power = model.joint_refine(
-            y, nu[:, :n], u[:, :n], amp[:, :n], a[:, :n], b[:, :n],
+        nu[:, :n], u[:, :n], amp[:, :n], a[:, :n], b[:, :n] = model.joint_refine(
+            y, nu[:, :n], u[:, :n], amp[:, :n],
             iterations=joint_iterations + (final_iterations if last else 0),
             max_iterations=max_iterations if last else max_joint_iterations,
         )
-        if n == K:
-            return nu, u, amp, power
-        z = spectrum.conj()[:, None, :] * model.residual(y, amp[:, :n], a[:, :n], b[:, :n])
+        r = model.residual(y, amp[:, :n], a[:, :n], b[:, :n])
+        if last:
+            return nu, u, amp, _power(r)  # exact, not the fit's expanded cost
+        z = spectrum.conj()[:, None, :] * r
         spec = _grid_spectrum(z, m_tau, m_theta, fft_workers)
     return nu, u, amp, _power(model.residual(y, amp, a, b))
