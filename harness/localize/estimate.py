@@ -307,11 +307,15 @@ class _Model:
         q = np.stack([hy, qy[:, :K, 1], qy[:, K:, 0]], axis=1) - g_amp
         return ap, bl, q, cost
 
-    def lm_step(self, z, yy, nu, u, amp, ap, bl, q, cost, lam):
+    def lm_step(self, z, yy, nu, u, amp, ap, bl, q, cost, lam, *, rtol: float = 0.0):
         """One Levenberg-Marquardt step of :meth:`joint_refine` on every frame given.
 
-        Returns the new state (nu, u, amp, ap, bl, q, cost, lam) and the relative cost
-        decrease per frame (0 where the step was rejected).
+        A frame whose step the Gauss-Newton model predicts to lower the cost by at most
+        ``rtol`` (relative), taken undamped or nearly (``lam <= 1e-3``), has converged: its
+        step is not evaluated and its state stays.
+
+        Returns the new state (nu, u, amp, ap, bl, q, cost, lam), the relative cost decrease
+        per frame (0 where the step was rejected or not taken) and the converged frames.
         """
         F, K = nu.shape
         # Re(column^H r) for the columns h, j h, -j a (2 pi l) h, -j a (pi p) h
@@ -323,18 +327,40 @@ class _Model:
         # Marquardt scaling, plus a tiny ridge for degenerate columns (a zero amplitude),
         # added in place on the diagonal
         damped.reshape(F, -1)[:, :: 4 * K + 1] += lam[:, None] * diag + 1e-12 * diag.max(1, keepdims=True) + 1e-300
-        step = np.linalg.solve(damped, grad[..., None])[..., 0].reshape(F, 4, K)
+        step = np.linalg.solve(damped, grad[..., None])[..., 0]
+        # Model decrease ||r||^2 - ||r - J d||^2 = 2 g.d - d.H d = g.d + lam d.D d
+        predicted = np.einsum("fi,fi->f", grad, step) + lam * np.einsum("fi,fi,fi->f", diag, step, step)
+        converged = (predicted <= rtol * np.abs(cost)) & (lam <= 1e-3)
+        step = step.reshape(F, 4, K)
         amp_new = amp + step[:, 0] + 1j * step[:, 1]
         nu_new, u_new = _wrap(nu + step[:, 2], u + step[:, 3])
+        idx = np.flatnonzero(~converged)
+        state = [nu, u, amp, ap, bl, q, cost, lam]
+        decrease = np.zeros(F)
+        if idx.size == 0:
+            return state, decrease, converged
+        if idx.size < F:  # evaluate only the frames still moving
+            sub = self.take(idx).lm_step_eval(z[idx], yy[idx], nu_new[idx], u_new[idx], amp_new[idx],
+                                              *(x[idx] for x in state))
+            state = [x.copy() for x in state]
+            for x, x_sub in zip(state, sub[0]):
+                x[idx] = x_sub
+            decrease[idx] = sub[1]
+            return state, decrease, converged
+        new_state, decrease = self.lm_step_eval(z, yy, nu_new, u_new, amp_new, *state)
+        return new_state, decrease, converged
+
+    def lm_step_eval(self, z, yy, nu_new, u_new, amp_new, nu, u, amp, ap, bl, q, cost, lam):
+        """Evaluate a proposed step; accept where it lowers the cost (Marquardt's damping update)."""
         ap_new, bl_new, q_new, cost_new = self.point(z, yy, nu_new, u_new, amp_new)
         ok = cost_new < cost
         decrease = np.where(ok, (cost - cost_new) / np.maximum(np.abs(cost), np.finfo(float).tiny), 0.0)
         k1, k3 = ok[:, None], ok[:, None, None]
-        return (
+        return [
             np.where(k1, nu_new, nu), np.where(k1, u_new, u), np.where(k1, amp_new, amp),
             np.where(ok[:, None, None, None], ap_new, ap), np.where(ok[:, None, None, None], bl_new, bl),
             np.where(k3, q_new, q), np.where(ok, cost_new, cost), np.where(ok, lam / 10, lam * 10),
-        ), decrease
+        ], decrease
 
     def joint_refine(self, y, nu, u, amp, *, iterations: int, max_iterations: int = 0, rtol: float = 1e-5):
         """Levenberg-Marquardt on all K targets at once: min ||y - sum_k a_k h_k(nu_k, u_k)||^2.
@@ -347,7 +373,10 @@ class _Model:
 
         Every frame takes ``iterations`` steps; up to ``max_iterations`` in all, a frame goes
         on until a step is accepted that lowers the cost by less than ``rtol`` (relative; a
-        rejected step raises the damping and tries again). Near the optimum the cost is
+        rejected step raises the damping and tries again), or until the Gauss-Newton model
+        predicts its next (lightly damped) step to do so: that step is then not evaluated,
+        which saves the confirming evaluation of most frames (a third of all evaluations at
+        the paper's setup, with locations within 0.5 mm of the evaluated steps'). Near the optimum the cost is
         ~ sigma^2 N L, so a 1e-5 decrease is a step of about sqrt(1e-5 N L) ~ 0.07 CRB
         standard deviations, and LM converges quadratically from there. Close targets make
         the fit slow (many small accepted steps), which is why the count adapts per frame.
@@ -363,17 +392,18 @@ class _Model:
         going = np.ones(F, dtype=bool)
         for it in range(max(iterations, max_iterations)):
             if it < iterations:
-                state, decrease = self.lm_step(z, yy, *state)
-                going &= (decrease > rtol) | (decrease == 0.0)
+                state, decrease, converged = self.lm_step(z, yy, *state, rtol=rtol)
+                going &= ~converged & ((decrease > rtol) | (decrease == 0.0))
                 continue
             idx = np.flatnonzero(going)
             if idx.size == 0:
                 break
             # Only the frames still converging take the step (a fraction, typically).
-            sub, decrease = self.take(idx).lm_step(z[idx], yy[idx], *(x[idx] for x in state))
+            sub, decrease, converged = self.take(idx).lm_step(z[idx], yy[idx], *(x[idx] for x in state),
+                                                              rtol=rtol)
             for x, x_sub in zip(state, sub):
                 x[idx] = x_sub
-            going[idx] = (decrease > rtol) | (decrease == 0.0)
+            going[idx] = ~converged & ((decrease > rtol) | (decrease == 0.0))
         nu, u, amp = state[:3]
         return (nu, u, amp, *self.phases(nu, u))
 
