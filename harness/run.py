@@ -28,7 +28,6 @@ import platform
 import resource
 import sys
 import time
-from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -38,7 +37,7 @@ import pandas as pd
 from harness.config import Scenario
 from harness.frames import FrameBatch, choose_egos, concatenate_frames, make_frames, required_context_range_m
 from harness.io.results import FRAME_COLUMNS, TARGET_COLUMNS, CsvStream, write_json
-from harness.localize.estimate import FRAME_BLOCK, Estimates, estimate, resolve_threads
+from harness.localize.estimate import FRAME_BLOCK, Estimates, estimate, resolve_threads, thread_map
 from harness.localize.pipeline import LocalizerOptions, combine
 from harness.metrics import ErrorAccumulator, match_to_truth
 from harness.radar.signal import observe
@@ -145,11 +144,7 @@ def localize_frames(batch: FrameBatch, *, scenario: Scenario, options: Localizer
                             workers=1 if threads > 1 else options.workers)
 
         # Every task is independent and per frame, so the results do not depend on the threads.
-        if threads > 1:
-            with ThreadPoolExecutor(threads) as pool:
-                results = list(pool.map(run, tasks))
-        else:
-            results = [run(t) for t in tasks]
+        results = thread_map(run, tasks, threads)
     for (name, idx, k, _, _), e in zip(tasks, results):
         _, d, th, a, nv = est[name]
         d[idx, :k], th[idx, :k], a[idx, :k], nv[idx] = e.delay_s, e.doa_rad, e.amplitude, e.noise_var

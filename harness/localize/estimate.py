@@ -34,7 +34,7 @@ import scipy.fft
 
 from harness.radar.waveform import code_spectrum
 
-__all__ = ["Estimates", "estimate", "ESTIMATORS", "DEFAULT_GRID", "FRAME_BLOCK", "resolve_threads"]
+__all__ = ["Estimates", "estimate", "ESTIMATORS", "DEFAULT_GRID", "FRAME_BLOCK", "resolve_threads", "thread_map"]
 
 EstimatorName = Literal["fft", "nomp"]
 ESTIMATORS: tuple[str, ...] = ("fft", "nomp")
@@ -83,6 +83,22 @@ def resolve_threads(workers: int | None, blocks: int) -> int:
     if n < 1:
         raise ValueError(f"workers must be a positive thread count or -1 .. -{cpus}, got {workers}")
     return min(n, blocks)
+
+
+def thread_map(fn, items, threads: int) -> list:
+    """``[fn(x) for x in items]`` on ``threads`` threads, in order, with BLAS on one thread meanwhile.
+
+    numpy releases the GIL in its loops, so independent blocks of frames run in parallel;
+    OpenBLAS would otherwise start its own threads inside each of ours and spin against them
+    (2 x 2 threads on 2 cores). The limit (:mod:`threadpoolctl`) is lifted on return.
+    """
+    items = list(items)
+    if threads <= 1 or len(items) <= 1:
+        return [fn(x) for x in items]
+    from threadpoolctl import threadpool_limits
+
+    with threadpool_limits(limits=1, user_api="blas"), ThreadPoolExecutor(threads) as pool:
+        return list(pool.map(fn, items))
 
 
 def _wrap(nu, u):
@@ -502,11 +518,7 @@ def estimate(
     # Blocks of frames whose working set stays in cache run faster than one pass over all
     # F; numpy releases the GIL in its loops, so blocks run in parallel threads. Every step
     # is per frame, so the results depend on neither the block size nor the thread count.
-    if threads > 1:
-        with ThreadPoolExecutor(threads) as pool:
-            parts = list(pool.map(block, starts))
-    else:
-        parts = [block(i) for i in starts]
+    parts = thread_map(block, starts, threads)
     nu, u, amp, power = (np.concatenate(x) for x in zip(*parts))
     dof = max(N * L - 2 * K, 1)
     order = np.argsort(-np.abs(amp), axis=1, kind="stable")

@@ -7,13 +7,12 @@ per-system estimates with several association or fusion rules.
 
 from __future__ import annotations
 
-from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field, replace
 
 import numpy as np
 
 from harness.localize.associate import ASSOCIATIONS, COST_ASSOCIATIONS, associate
-from harness.localize.estimate import DEFAULT_GRID, ESTIMATORS, Estimates, estimate, resolve_threads
+from harness.localize.estimate import DEFAULT_GRID, ESTIMATORS, Estimates, estimate, resolve_threads, thread_map
 from harness.localize.fuse import FUSIONS, GATE_CHI2, FusionInputs, fuse, pair_chi2, parameter_covariances
 from harness.localize.geometry import bistatic_location, mono_location
 
@@ -162,8 +161,7 @@ def localize(
                 broadside_rad=bcast[sl], num_mono=num_mono, num_bi=num_bi, options=single,
             )
 
-        with ThreadPoolExecutor(threads) as pool:
-            parts = list(pool.map(task, range(0, F, LOCALIZE_BLOCK)))
+        parts = thread_map(task, range(0, F, LOCALIZE_BLOCK), threads)
         return Localization(
             mono=_concat_estimates([p.mono for p in parts]), bi=_concat_estimates([p.bi for p in parts]),
             **{f: np.concatenate([getattr(p, f) for p in parts]) for f in ("mono_xy", "bi_xy", "match", "coop_xy")},
