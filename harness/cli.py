@@ -35,7 +35,12 @@ def _cmd_run(args: argparse.Namespace) -> int:
         overrides.append(f"simulation.seed={args.seed}")
     scenario = load_scenario(path, overrides)  # every check happens before anything is written
     out = Path(args.out) if args.out else Path("results") / (scenario.name or path.stem)
-    result = run_scenario(scenario, out=out, progress=not args.quiet, time_bin_s=args.time_bin)
+    try:
+        result = run_scenario(scenario, out=out, progress=not args.quiet, time_bin_s=args.time_bin)
+    except KeyboardInterrupt:
+        # the streamed files are removed on the way out; no manifest marks the run incomplete
+        print(f"harness: interrupted; {out}/ holds no results of this run", file=sys.stderr)
+        return 130
     m = result.manifest
     print(f"\n{scenario.name}: seed {m['seed']}, {m['counts']['frames']} frames "
           f"({m['counts']['frames_no_targets']} without targets, {m['counts']['frames_no_coop']} without a "

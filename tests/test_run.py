@@ -108,3 +108,28 @@ def test_bad_scenario_writes_nothing(tmp_path, capsys, yaml_text, needle):
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and str(path) in err and needle in err, err
     assert not out.exists()
+
+
+def test_interrupted_run_exits_130_and_leaves_no_results(tmp_path, capsys, monkeypatch):
+    import harness.run
+
+    real, calls = harness.run.localize_frames, []
+
+    def interrupt_second_chunk(*args, **kwargs):
+        calls.append(1)
+        if len(calls) == 2:
+            raise KeyboardInterrupt
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(harness.run, "localize_frames", interrupt_second_chunk)
+    (tmp_path / "small.yaml").write_text(SMALL)
+    out = tmp_path / "run"
+    # 100-frame chunks: the second chunk's localization is interrupted, after rows were streamed
+    monkeypatch.setattr(harness.run.run_scenario, "__kwdefaults__",
+                        {**harness.run.run_scenario.__kwdefaults__, "chunk_frames": 100})
+    assert main(["run", str(tmp_path / "small.yaml"), "--out", str(out), "--quiet"]) == 130
+    assert len(calls) == 2
+    err = capsys.readouterr().err
+    assert "interrupted" in err and "Traceback" not in err
+    left = sorted(p.name for p in out.iterdir() if p.is_file()) if out.exists() else []
+    assert left == [], left  # no partial or half-written result files
