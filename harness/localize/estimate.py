@@ -392,9 +392,10 @@ class _Model:
         rejected step raises the damping and tries again), or until the Gauss-Newton model
         predicts its next (lightly damped) step to do so: that step is then not evaluated,
         which saves the confirming evaluation of most frames (a third of all evaluations at
-        the paper's setup, with locations within 0.5 mm of the evaluated steps'). Near the optimum the cost is
-        ~ sigma^2 N L, so a 1e-5 decrease is a step of about sqrt(1e-5 N L) ~ 0.07 CRB
-        standard deviations, and LM converges quadratically from there. Close targets make
+        the paper's setup, with locations within 0.5 mm of the evaluated steps'). Near the
+        optimum the cost is ~ sigma^2 N L, so a 1e-5 decrease is a step of about
+        sqrt(1e-5 N L) ~ 0.07 CRB standard deviations, and LM converges quadratically from
+        there. Close targets make
         the fit slow (many small accepted steps), which is why the count adapts per frame.
         Each frame's steps depend only on its own data, so the results do not depend on the
         other frames of the batch.
