@@ -37,7 +37,7 @@ import pandas as pd
 from harness.config import Scenario
 from harness.frames import FrameBatch, choose_egos, concatenate_frames, make_frames, required_context_range_m
 from harness.io.results import FRAME_COLUMNS, TARGET_COLUMNS, CsvStream, write_json
-from harness.localize.estimate import FRAME_BLOCK, Estimates, estimate, resolve_threads, thread_map
+from harness.localize.estimate import Estimates, block_frames, estimate, resolve_threads, thread_map
 from harness.localize.pipeline import LocalizerOptions, combine
 from harness.metrics import ErrorAccumulator, match_to_truth
 from harness.radar.signal import observe
@@ -131,9 +131,10 @@ def localize_frames(batch: FrameBatch, *, scenario: Scenario, options: Localizer
                 _, (tau_k, th_k, amp_k) = _compact(vis[idx], k, delay[idx], batch.doa_rad[idx], amp[idx])
                 y = observe(tau_k, th_k, amp_k, codes[idx, col], bandwidth_hz=bw, num_antennas=N, noise_var=0.0,
                             rng=noise_rng) + noise[idx, col]
-            # Tasks of at most FRAME_BLOCK frames, so that groups of every size share the threads.
-            for i in range(0, idx.size, FRAME_BLOCK):
-                sl = slice(i, i + FRAME_BLOCK)
+            # Tasks of one estimator block each, so that groups of every size share the threads.
+            step = block_frames(int(k))
+            for i in range(0, idx.size, step):
+                sl = slice(i, i + step)
                 tasks.append((name, idx[sl], int(k), y[sl], codes[idx[sl], col]))
     with profile("localization"):
         threads = resolve_threads(options.workers, len(tasks))

@@ -53,3 +53,24 @@ def test_thread_count_does_not_change_results():
     two = _localize(y_mono, y_bi, codes, LocalizerOptions(workers=2))
     np.testing.assert_array_equal(one.match, two.match)
     np.testing.assert_array_equal(one.coop_xy, two.coop_xy)
+
+
+def test_large_k_blocks_are_smaller_and_change_nothing(monkeypatch):
+    # Crowded frames are split into smaller blocks (memory grows as K^2 per frame); the
+    # estimates are computed per frame, so several blocks give what one call per frame gives.
+    import harness.localize.estimate as E
+
+    assert E.block_frames(4) == E.FRAME_BLOCK and E.block_frames(10) == E.FRAME_BLOCK
+    assert E.block_frames(20) < E.FRAME_BLOCK and E.block_frames(40) < E.block_frames(20)
+    assert E.block_frames(1000) == 16
+    monkeypatch.setattr(E, "FRAME_BLOCK", 32)  # K = 16: 24-frame blocks, so 40 frames make two
+    assert E.block_frames(16) == 24
+    rng = np.random.default_rng(5)
+    n, l, F, K = 10, 50, 40, 16
+    y = rng.normal(size=(F, n, l)) + 1j * rng.normal(size=(F, n, l))
+    code = np.where(rng.random((F, l)) < 0.5, -1.0, 1.0)
+    batched = E.estimate(y, code, bandwidth_hz=150e6, num_targets=K, workers=1)
+    single = [E.estimate(y[f], code[f], bandwidth_hz=150e6, num_targets=K, workers=1) for f in range(F)]
+    for name in ("delay_s", "doa_rad", "amplitude", "noise_var"):
+        np.testing.assert_array_equal(getattr(batched, name), np.concatenate([getattr(s, name) for s in single]),
+                                      err_msg=name)

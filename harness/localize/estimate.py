@@ -34,7 +34,8 @@ import scipy.fft
 
 from harness.radar.waveform import code_spectrum
 
-__all__ = ["Estimates", "estimate", "ESTIMATORS", "DEFAULT_GRID", "FRAME_BLOCK", "resolve_threads", "thread_map"]
+__all__ = ["Estimates", "estimate", "ESTIMATORS", "DEFAULT_GRID", "FRAME_BLOCK", "block_frames", "resolve_threads",
+           "thread_map"]
 
 EstimatorName = Literal["fft", "nomp"]
 ESTIMATORS: tuple[str, ...] = ("fft", "nomp")
@@ -73,6 +74,18 @@ def _grid_to_params(idx_tau, idx_theta, m_tau: int, m_theta: int):
     f = idx_theta / m_theta
     f = np.where(f >= 0.5, f - 1.0, f)
     return nu, -2.0 * f
+
+
+def block_frames(num_targets: int) -> int:
+    """Frames per block for K targets: :data:`FRAME_BLOCK`, fewer where K is large.
+
+    A block's working set grows as K^2 per frame (the (4 K)^2 normal matrices of the joint
+    fit and their solve): one 256-frame block peaks at 24, 39, 97 and 319 MiB for K = 4, 10,
+    20 and 40 (tracemalloc). ``FRAME_BLOCK (14 / K)^2`` frames (at least 16) keep a block
+    near 50 MiB beyond K = 14, so two threads of crowded frames stay far from a gigabyte;
+    at those K a frame costs milliseconds, so smaller blocks cost no speed.
+    """
+    return int(max(16, min(FRAME_BLOCK, FRAME_BLOCK * 196 // max(int(num_targets), 1) ** 2)))
 
 
 def resolve_threads(workers: int | None, blocks: int) -> int:
@@ -474,7 +487,7 @@ def estimate(
         Caps on the iterations of the fits after each detection and of the final fit:
         frames not yet converged go on up to them (``nomp``; see ``_Model.joint_refine``).
     workers : int, optional
-        Threads over blocks of :data:`FRAME_BLOCK` frames (a single block passes it to
+        Threads over blocks of :func:`block_frames` frames (a single block passes it to
         :mod:`scipy.fft` instead); negative values count back from the number of CPUs as in
         :mod:`scipy.fft`. Default: all CPUs. Results do not depend on it.
 
@@ -508,13 +521,14 @@ def estimate(
     opts = dict(num_targets=K, refine=method == "nomp", grid=(m_tau, m_theta), newton_steps=newton_steps,
                 joint_iterations=joint_iterations, final_iterations=final_iterations,
                 max_joint_iterations=max_joint_iterations, max_iterations=max_iterations)
-    starts = range(0, F, FRAME_BLOCK)
+    blk = block_frames(K)
+    starts = range(0, F, blk)
     threads = resolve_threads(workers, len(starts))
 
     def block(i: int):
-        codes = spectrum if len(spectrum) == 1 else spectrum[i : i + FRAME_BLOCK]
+        codes = spectrum if len(spectrum) == 1 else spectrum[i : i + blk]
         # With threads over blocks, each FFT runs on one thread.
-        return _sequential(y[i : i + FRAME_BLOCK], codes, fft_workers=1 if threads > 1 else workers, **opts)
+        return _sequential(y[i : i + blk], codes, fft_workers=1 if threads > 1 else workers, **opts)
 
     # Blocks of frames whose working set stays in cache run faster than one pass over all
     # F; numpy releases the GIL in its loops, so blocks run in parallel threads. Every step
