@@ -424,7 +424,8 @@ def _child_main() -> int:
         if scenario.scenario_hash() != task["scenario_hash"]:
             raise RuntimeError(f"the resolved scenario differs on this worker (hash "
                                f"{scenario.scenario_hash()[:12]}, expected {task['scenario_hash'][:12]})")
-        run_scenario(scenario, out=partial, progress=False, time_bin_s=task["time_bin_s"])
+        # Localized in the run's own process: the batch already runs a run per CPU.
+        run_scenario(scenario, out=partial, progress=False, time_bin_s=task["time_bin_s"], workers=0)
         _commit(partial, run_dir, task["scenario_hash"])
         reply = {"status": "done", "error": ""}  # computed here, whichever copy was kept
     except BaseException as exc:  # noqa: BLE001 -- the reply must report whatever stopped the run

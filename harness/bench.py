@@ -18,24 +18,28 @@ since the machine may be shared; every repeat computes the same estimates.
 rows over the frames they all share (the first ``--frames-paper``), the same noise for
 every method, so that the batched and frame-by-frame default can be compared directly.
 
+The batched rows run on a pool of worker processes (:mod:`harness.localize.parallel`); the
+frame-by-frame rows in this process.
+
 Memory: ``peak_rss_mb`` is the process's resident high-water mark
-(``resource.getrusage(RUSAGE_SELF).ru_maxrss``) after the measurement, so it only grows
-through the run (the measurements run in table order); ``peak_traced_mb`` is the peak of
-memory allocated during one run of that measurement alone (:mod:`tracemalloc`, which sees
-numpy's buffers), a per-measurement figure.
+(:func:`harness.localize.parallel.peak_rss_mb`) after the measurement, so it only grows
+through the run (the measurements run in table order); for the batched rows each worker
+process's high-water mark is added (Linux ``VmHWM``). ``peak_traced_mb`` is the peak of memory allocated during one run of
+that measurement alone, in this process (:mod:`tracemalloc`, which sees numpy's buffers),
+a per-measurement figure.
 """
 
 from __future__ import annotations
 
+import contextlib
 import json
-import resource
-import sys
 import time
 import tracemalloc
 from dataclasses import asdict, dataclass, replace
 
 import numpy as np
 
+from harness.localize.parallel import peak_rss_mb, pool_peak_rss_mb, process_pool, resolve_workers
 from harness.localize.pipeline import PAPER_OPTIONS, LocalizerOptions, combine, localize
 from harness.localize.reference import paper_estimate_literal
 from harness.metrics import match_to_truth
@@ -107,7 +111,7 @@ def _literal(setup: PaperSetup, tr, frames: int):
     return np.concatenate(out)
 
 
-def _run(setup: PaperSetup, tr, options: LocalizerOptions | None, *, per_frame: bool, frames: int):
+def _run(setup: PaperSetup, tr, options: LocalizerOptions | None, *, per_frame: bool, frames: int, executor=None):
     if options is None:
         return _literal(setup, tr, frames)
     K = len(setup.targets_xy)
@@ -117,7 +121,7 @@ def _run(setup: PaperSetup, tr, options: LocalizerOptions | None, *, per_frame: 
         num_mono=K, num_bi=K, options=options,
     )
     if not per_frame:
-        return localize(tr.y_mono[:frames], tr.y_bi[:frames], **kw).coop_xy
+        return localize(tr.y_mono[:frames], tr.y_bi[:frames], executor=executor, **kw).coop_xy
     return np.concatenate([localize(tr.y_mono[f : f + 1], tr.y_bi[f : f + 1], **kw).coop_xy for f in range(frames)])
 
 
@@ -126,24 +130,29 @@ def _sq_errors(setup, xy) -> np.ndarray:
     return match_to_truth(xy, np.broadcast_to(setup.targets, (len(xy), K, 2)))[1]
 
 
-def _measure(method, setup, tr, options, *, per_frame, frames, repeats) -> tuple[BenchRecord, np.ndarray]:
-    run = lambda n: _run(setup, tr, options, per_frame=per_frame, frames=n)  # noqa: E731
-    run(1)  # warm up caches and FFT plans outside the timing
-    times, xy = [], None
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        xy = run(frames)
-        times.append(time.perf_counter() - t0)
+def _measure(method, setup, tr, options, *, per_frame, frames, repeats, workers=None) -> tuple[BenchRecord, np.ndarray]:
+    n_workers = resolve_workers(workers)
+    pool = None if per_frame or options is None or n_workers == 1 else process_pool(n_workers)
+    with pool or contextlib.nullcontext():
+        run = lambda n, ex=pool: _run(setup, tr, options, per_frame=per_frame, frames=n, executor=ex)  # noqa: E731
+        # Warm up caches and FFT plans outside the timing (every worker of a pool: all frames).
+        run(1 if pool is None else frames)
+        times, xy = [], None
+        for _ in range(repeats):
+            t0 = time.perf_counter()
+            xy = run(frames)
+            times.append(time.perf_counter() - t0)
+        workers_mb = 0.0 if pool is None else sum(pool_peak_rss_mb(pool, n_workers).values())
     K = len(setup.targets_xy)
     sq = _sq_errors(setup, xy)
     tracemalloc.start()
-    run(min(frames, 10) if per_frame else frames)  # per frame, the peak is that of one frame
+    # The working set of one measurement (tracemalloc sees numpy's buffers, in this process
+    # only: the pool's blocks run here on one thread); per frame, that of one frame.
+    run(min(frames, 10), None) if per_frame else run(frames, None)
     _, traced = tracemalloc.get_traced_memory()
     tracemalloc.stop()
-    # ru_maxrss is in KiB on Linux (bytes on macOS).
-    rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / (2**20 if sys.platform == "darwin" else 2**10)
     return BenchRecord(method, K, frames, frames / float(np.median(times)), float(np.nanmean(np.nanmean(sq, 0))),
-                       rss, traced / 2**20), xy
+                       peak_rss_mb() + workers_mb, traced / 2**20), xy
 
 
 def run_bench(
@@ -177,7 +186,9 @@ def run_bench(
     seed : int
         Root of the codes, scenes, phases and noise.
     workers : int, optional
-        Threads of the batched localizer (:class:`LocalizerOptions`); default all CPUs.
+        Worker processes of the batched localizer (:func:`harness.localize.parallel.process_pool`,
+        started once per batched row, outside the timing); default all CPUs; 1 runs it in
+        this process.
     progress : callable, optional
         Called with each record as it is measured.
     """
@@ -199,7 +210,8 @@ def run_bench(
     ]
     records, estimates = [], []
     for method, setup_k, tr_k, options, per_frame, frames in plan:
-        rec, xy = _measure(method, setup_k, tr_k, options, per_frame=per_frame, frames=frames, repeats=repeats)
+        rec, xy = _measure(method, setup_k, tr_k, options, per_frame=per_frame, frames=frames, repeats=repeats,
+                           workers=workers)
         records.append(rec)
         estimates.append(xy)
         if progress is not None:
@@ -210,7 +222,7 @@ def run_bench(
     for k, ss in zip(large_k, sims[1:]):
         setup_k = _scene(k, seed)
         tr_k = simulate_trials(setup_k, snr_r_db, frames_large, np.random.default_rng(ss), codes)
-        records.append(_measure("batched", setup_k, tr_k, default, per_frame=False, frames=frames_large,
+        records.append(_measure("batched", setup_k, tr_k, default, per_frame=False, frames=frames_large, workers=workers,
                                 repeats=repeats)[0])
         if progress is not None:
             progress(records[-1])

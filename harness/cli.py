@@ -29,6 +29,8 @@ def _cmd_run(args: argparse.Namespace) -> int:
     from harness.config import load_scenario
     from harness.run import run_scenario
 
+    if args.workers is not None and args.workers < 0:
+        raise UserError(f"--workers must be >= 0, got {args.workers}")
     path = Path(args.scenario) if args.scenario else default_scenario()
     overrides = list(args.set or [])
     if args.seed is not None:
@@ -36,7 +38,8 @@ def _cmd_run(args: argparse.Namespace) -> int:
     scenario = load_scenario(path, overrides)  # every check happens before anything is written
     out = Path(args.out) if args.out else Path("results") / (scenario.name or path.stem)
     try:
-        result = run_scenario(scenario, out=out, progress=not args.quiet, time_bin_s=args.time_bin)
+        result = run_scenario(scenario, out=out, progress=not args.quiet, time_bin_s=args.time_bin,
+                              workers=args.workers)
     except KeyboardInterrupt:
         # the streamed files are removed on the way out; no manifest marks the run incomplete
         print(f"harness: interrupted; {out}/ holds no results of this run", file=sys.stderr)
@@ -155,6 +158,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--set", action="append", metavar="KEY=VALUE", help="override a scenario field (repeatable)")
     p.add_argument("--time-bin", type=float, default=10.0, help="timeseries.csv bin width in s (default 10)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.add_argument("--workers", type=int, default=None,
+                   help="localizer worker processes (default: one per CPU; 0: localize in this process)")
     p.set_defaults(func=_cmd_run)
 
     p = sub.add_parser("batch", help="scenarios x seeds x overrides as independent, resumable runs "
@@ -208,7 +213,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--repeats", type=int, default=5, help="timings per measurement, median kept (default 5)")
     p.add_argument("--snr-r", type=float, default=20.0, metavar="DB", help="mono-static SNR in dB (default 20)")
     p.add_argument("--seed", type=int, default=0, help="root random seed (default 0)")
-    p.add_argument("--workers", type=int, default=None, help="threads of the batched localizer (default: all CPUs)")
+    p.add_argument("--workers", type=int, default=None, help="worker processes of the batched localizer (default: all CPUs; 1: none)")
     p.add_argument("--json", default=None, metavar="FILE", help="write the table as a JSON list of records")
     p.add_argument("--csv", default=None, metavar="FILE", help="write the table as CSV")
     p.set_defaults(func=_cmd_bench)

@@ -25,10 +25,10 @@ from __future__ import annotations
 import contextlib
 import dataclasses
 import platform
-import resource
-import sys
 import time
+from concurrent.futures import Executor, Future
 from dataclasses import dataclass
+from functools import partial
 from pathlib import Path
 
 import numpy as np
@@ -37,7 +37,8 @@ import pandas as pd
 from harness.config import Scenario
 from harness.frames import FrameBatch, choose_egos, concatenate_frames, make_frames, required_context_range_m
 from harness.io.results import FRAME_COLUMNS, TARGET_COLUMNS, CsvStream, write_json
-from harness.localize.estimate import Estimates, block_frames, estimate, resolve_threads, thread_map
+from harness.localize.estimate import Estimates, block_frames, estimate, estimate_task
+from harness.localize.parallel import WorkerMemory, peak_rss_mb, process_pool, resolve_workers
 from harness.localize.pipeline import LocalizerOptions, combine
 from harness.metrics import ErrorAccumulator, match_to_truth
 from harness.radar.signal import observe
@@ -63,13 +64,16 @@ class _Profile:
     def __init__(self):
         self.seconds: dict[str, float] = {}
 
+    def add(self, stage: str, seconds: float) -> None:
+        self.seconds[stage] = self.seconds.get(stage, 0.0) + seconds
+
     @contextlib.contextmanager
     def __call__(self, stage: str):
         t0 = time.perf_counter()
         try:
             yield
         finally:
-            self.seconds[stage] = self.seconds.get(stage, 0.0) + time.perf_counter() - t0
+            self.add(stage, time.perf_counter() - t0)
 
 
 def _compact(mask: np.ndarray, count: int, *arrays):
@@ -82,10 +86,24 @@ def _compact(mask: np.ndarray, count: int, *arrays):
     return order, out
 
 
+@dataclass
+class _Job:
+    """A frame batch whose estimation was started: what :func:`finish_frames` needs."""
+
+    batch: FrameBatch
+    codes: np.ndarray
+    tasks: list  # (system, frame indices, K) per estimator task
+    results: list  # Estimates per task, or futures of (Estimates, worker report)
+    memory: WorkerMemory | None
+
+
 def localize_frames(batch: FrameBatch, *, scenario: Scenario, options: LocalizerOptions,
                     code_rng: np.random.Generator, noise_rng: np.random.Generator,
-                    profile: _Profile | None = None) -> dict[str, np.ndarray]:
+                    profile: _Profile | None = None, executor: Executor | None = None):
     """Simulate and localize a frame batch; the rows of ``targets.csv`` as columns.
+
+    :func:`start_frames` then :func:`finish_frames`; :func:`run_scenario` runs the next
+    chunk's simulation between the two, while ``executor``'s workers estimate.
 
     Parameters
     ----------
@@ -97,6 +115,9 @@ def localize_frames(batch: FrameBatch, *, scenario: Scenario, options: Localizer
         Spreading codes (two per frame) and receiver noise, drawn in frame order.
     profile : optional
         Collects ``radar`` and ``localization`` wall times.
+    executor : concurrent.futures.Executor, optional
+        Runs the estimator tasks (:func:`harness.localize.parallel.process_pool`); default
+        in this thread. The results do not depend on it.
 
     Returns
     -------
@@ -107,6 +128,19 @@ def localize_frames(batch: FrameBatch, *, scenario: Scenario, options: Localizer
         Each row's frame index in ``batch``, index into :data:`METHODS`, and target slot.
     """
     profile = profile or _Profile()
+    job = start_frames(batch, scenario=scenario, options=options, code_rng=code_rng, noise_rng=noise_rng,
+                       profile=profile, executor=executor)
+    return finish_frames(job, scenario=scenario, options=options, profile=profile)
+
+
+def start_frames(batch: FrameBatch, *, scenario: Scenario, options: LocalizerOptions, code_rng: np.random.Generator,
+                 noise_rng: np.random.Generator, profile: _Profile, executor: Executor | None = None,
+                 memory: WorkerMemory | None = None) -> _Job:
+    """First half of :func:`localize_frames`: draw codes and noise, simulate, start the estimators.
+
+    With an ``executor`` the tasks are submitted and this returns at once; ``memory``
+    collects the workers' peak memory when they finish.
+    """
     radar = scenario.radar
     F, K = batch.target_mask.shape
     N, L, bw = radar.num_antennas, radar.code_length, radar.bandwidth_hz
@@ -118,11 +152,9 @@ def localize_frames(batch: FrameBatch, *, scenario: Scenario, options: Localizer
     # fewer, larger batches than grouping by the pair of counts; the pairs meet in combine().
     systems = (("mono", 0, batch.visible_mono, batch.delay_mono_s, batch.amp_mono),
                ("bi", 1, batch.visible_bi, batch.delay_bi_s, batch.amp_bi))
-    est, tasks = {}, []
+    tasks = []
     for name, col, vis, delay, amp in systems:
         counts = vis.sum(1)
-        kmax = int(counts.max(initial=0))
-        est[name] = (counts, np.zeros((F, kmax)), np.zeros((F, kmax)), np.zeros((F, kmax), complex), np.zeros(F))
         for k in np.unique(counts):
             if k == 0:
                 continue
@@ -131,24 +163,41 @@ def localize_frames(batch: FrameBatch, *, scenario: Scenario, options: Localizer
                 _, (tau_k, th_k, amp_k) = _compact(vis[idx], k, delay[idx], batch.doa_rad[idx], amp[idx])
                 y = observe(tau_k, th_k, amp_k, codes[idx, col], bandwidth_hz=bw, num_antennas=N, noise_var=0.0,
                             rng=noise_rng) + noise[idx, col]
-            # Tasks of one estimator block each, so that groups of every size share the threads.
+            # Tasks of one estimator block each, so that groups of every size share the workers.
             step = block_frames(int(k))
             for i in range(0, idx.size, step):
                 sl = slice(i, i + step)
                 tasks.append((name, idx[sl], int(k), y[sl], codes[idx[sl], col]))
+    # Every task is independent and per frame, so the results do not depend on where it runs.
+    fixed = dict(bandwidth_hz=bw, method=options.estimator, grid=options.grid)
     with profile("localization"):
-        threads = resolve_threads(options.workers, len(tasks))
+        if executor is None:
+            results = [estimate(y, code, num_targets=k, workers=1, **fixed) for _, _, k, y, code in tasks]
+        else:
+            task = partial(estimate_task, fixed)
+            results = [executor.submit(task, (y, code, k)) for _, _, k, y, code in tasks]
+    return _Job(batch, codes, [(name, idx, k) for name, idx, k, _, _ in tasks], results, memory)
 
-        def run(task):
-            _, _, k, y, code = task
-            return estimate(y, code, bandwidth_hz=bw, num_targets=k, method=options.estimator, grid=options.grid,
-                            workers=1 if threads > 1 else options.workers)
 
-        # Every task is independent and per frame, so the results do not depend on the threads.
-        results = thread_map(run, tasks, threads)
-    for (name, idx, k, _, _), e in zip(tasks, results):
-        _, d, th, a, nv = est[name]
-        d[idx, :k], th[idx, :k], a[idx, :k], nv[idx] = e.delay_s, e.doa_rad, e.amplitude, e.noise_var
+def finish_frames(job: _Job, *, scenario: Scenario, options: LocalizerOptions, profile: _Profile):
+    """Second half of :func:`localize_frames`: collect the estimates, associate, fuse, tabulate."""
+    batch, codes = job.batch, job.codes
+    F = batch.num_frames
+    N, bw = scenario.radar.num_antennas, scenario.radar.bandwidth_hz
+    est = {}
+    for name, vis in (("mono", batch.visible_mono), ("bi", batch.visible_bi)):
+        counts = vis.sum(1)
+        kmax = int(counts.max(initial=0))
+        est[name] = (counts, np.zeros((F, kmax)), np.zeros((F, kmax)), np.zeros((F, kmax), complex), np.zeros(F))
+    with profile("localization"):
+        for (name, idx, k), e in zip(job.tasks, job.results):
+            if isinstance(e, Future):
+                e, (pid, peak_mb, seconds) = e.result()
+                profile.add("localization_workers", seconds)
+                if job.memory is not None:
+                    job.memory.add(pid, peak_mb)
+            _, d, th, a, nv = est[name]
+            d[idx, :k], th[idx, :k], a[idx, :k], nv[idx] = e.delay_s, e.doa_rad, e.amplitude, e.noise_var
 
     pieces = []  # (frame index, method index, slot, est_xy, err)
     for (kr, kc), idx in batch.groups_by_counts().items():
@@ -236,14 +285,22 @@ def _versions() -> dict[str, str]:
     return out
 
 
-def _peak_rss_mb() -> float:
-    # ru_maxrss is kilobytes on Linux, bytes on macOS
-    scale = 1.0 if sys.platform == "darwin" else 1024.0
-    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * scale / 2**20
+@contextlib.contextmanager
+def _shutting_down(pool):
+    """Shut ``pool`` down on the way out; on an error or Ctrl-C without waiting for its queue."""
+    if pool is None:
+        yield
+        return
+    try:
+        yield
+    except BaseException:
+        pool.shutdown(wait=True, cancel_futures=True)
+        raise
+    pool.shutdown(wait=True)
 
 
 def run_scenario(scenario: Scenario, *, out: str | Path, progress: bool = True, chunk_frames: int = 2048,
-                 time_bin_s: float = 10.0) -> RunResult:
+                 time_bin_s: float = 10.0, workers: int | None = None) -> RunResult:
     """Run one scenario and write its outputs into ``out``.
 
     Parameters
@@ -260,6 +317,10 @@ def run_scenario(scenario: Scenario, *, out: str | Path, progress: bool = True, 
         Frames collected before they are localized together (memory stays bounded by it).
     time_bin_s : float
         Width of the bins of ``timeseries.csv``, seconds.
+    workers : int, optional
+        Localizer worker processes (:func:`harness.localize.parallel.process_pool`), default
+        one per CPU; 0 localizes in this process. With workers, a chunk is estimated while
+        SUMO simulates the next. The results do not depend on it.
 
     Returns
     -------
@@ -285,22 +346,35 @@ def run_scenario(scenario: Scenario, *, out: str | Path, progress: bool = True, 
     counts = {"frames": 0, "frames_no_targets": 0, "frames_no_coop": 0, "rows": 0}
     pending: list[FrameBatch] = []
     stats = ErrorAccumulator(METHODS)  # summaries without reading targets.csv back
+    n_workers = resolve_workers(workers) if workers != 0 else 0
+    pool = process_pool(n_workers) if n_workers > 0 else None
+    memory = WorkerMemory()
+    started: list = []  # the chunk whose estimation runs while SUMO simulates the next
 
-    def flush(tw: CsvStream, fw: CsvStream):
-        if not pending:
-            return
-        batch = concatenate_frames(pending) if len(pending) > 1 else pending[0]
-        pending.clear()
-        rows, (frame, method, slot) = localize_frames(batch, scenario=scenario, options=options,
-                                                      code_rng=rng["codes"], noise_rng=rng["noise"], profile=prof)
+    def finish(tw: CsvStream, fw: CsvStream):
+        job = started.pop()
+        rows, (frame, method, slot) = finish_frames(job, scenario=scenario, options=options, profile=prof)
         with prof("writing"):
             tw.write(rows)
-            fw.write(_frame_rows(batch))
+            fw.write(_frame_rows(job.batch))
             stats.add(time_s=rows["time_s"], method=method, err_m=rows["err_m"], frame=frame, slot=slot)
+
+    def flush(tw: CsvStream, fw: CsvStream):
+        if pending:
+            batch = concatenate_frames(pending) if len(pending) > 1 else pending[0]
+            pending.clear()
+            job = start_frames(batch, scenario=scenario, options=options, code_rng=rng["codes"],
+                               noise_rng=rng["noise"], profile=prof, executor=pool, memory=memory)
+            if started:
+                finish(tw, fw)
+            started.append(job)
+            if pool is None:
+                finish(tw, fw)
 
     bar = tqdm(total=sim.duration_s, unit="sim s", desc=f"{scenario.name or 'run'}", disable=not progress,
                bar_format="{l_bar}{bar}| {n:.0f}/{total:.0f} sim s [{elapsed}<{remaining}]")
-    with CsvStream(out / "targets.csv", TARGET_COLUMNS) as tw, CsvStream(out / "frames.csv", FRAME_COLUMNS) as fw, \
+    with _shutting_down(pool), CsvStream(out / "targets.csv", TARGET_COLUMNS) as tw, \
+            CsvStream(out / "frames.csv", FRAME_COLUMNS) as fw, \
             SumoSession(inputs.config_file, context_range_m=required_context_range_m(scenario.radar, scenario.pairing)) as session:
         snaps = frame_snapshots(
             session, duration_s=sim.duration_s, step_length_s=sim.step_length_s,
@@ -326,6 +400,8 @@ def run_scenario(scenario: Scenario, *, out: str | Path, progress: bool = True, 
                 buffered = 0
             bar.update(snap.time_s - bar.n)
         flush(tw, fw)
+        if started:
+            finish(tw, fw)
         counts["rows"] = tw.rows
         bar.update(sim.duration_s - bar.n)
     bar.close()
@@ -357,7 +433,11 @@ def run_scenario(scenario: Scenario, *, out: str | Path, progress: bool = True, 
         "counts": counts,
         "profile_s": {k: round(v, 3) for k, v in sorted(prof.seconds.items())},
         "wall_s": round(wall, 3),
-        "peak_rss_mb": round(_peak_rss_mb(), 1),
+        # this process's high-water mark plus each worker's: an upper bound of the total
+        "peak_rss_mb": round(peak_rss_mb() + memory.total_mb, 1),
+        "peak_rss_main_mb": round(peak_rss_mb(), 1),
+        "peak_rss_workers_mb": [round(v, 1) for _, v in sorted(memory.peaks.items())],
+        "localizer_workers": n_workers,
         "time_bin_s": time_bin_s,
     }
     write_json(out / "manifest.json", manifest)

@@ -55,6 +55,34 @@ def test_thread_count_does_not_change_results():
     np.testing.assert_array_equal(one.coop_xy, two.coop_xy)
 
 
+@pytest.fixture(scope="module")
+def pool():
+    from harness.localize.parallel import process_pool
+
+    with process_pool(2) as ex:
+        yield ex
+
+
+def test_process_pool_gives_the_same_results(pool):
+    # Blocks sent to worker processes run the same code on the same frames: identical bytes.
+    from harness.localize.estimate import estimate
+
+    y_mono, y_bi, codes = _batch(2 * FRAME_BLOCK // len(SNRS_DB) + 1, seed=23)  # three blocks
+    inline = _localize(y_mono, y_bi, codes, LocalizerOptions(workers=1))
+    pooled = localize(
+        y_mono, y_bi, code_mono=codes[0], code_bi=codes[1], bandwidth_hz=SETUP.waveform.bandwidth_hz,
+        radar_xy=SETUP.radar_xy, coop_xy=SETUP.coop_xy, broadside_rad=SETUP.broadside_rad, num_mono=4, num_bi=4,
+        options=LocalizerOptions(), executor=pool,
+    )
+    np.testing.assert_array_equal(inline.match, pooled.match)
+    np.testing.assert_array_equal(inline.coop_xy, pooled.coop_xy)
+    np.testing.assert_array_equal(inline.bi.amplitude, pooled.bi.amplitude)
+    one = estimate(y_mono, codes[0], bandwidth_hz=SETUP.waveform.bandwidth_hz, num_targets=4, workers=1)
+    many = estimate(y_mono, codes[0], bandwidth_hz=SETUP.waveform.bandwidth_hz, num_targets=4, executor=pool)
+    for name in ("delay_s", "doa_rad", "amplitude", "noise_var"):
+        np.testing.assert_array_equal(getattr(one, name), getattr(many, name), err_msg=name)
+
+
 def test_large_k_blocks_are_smaller_and_change_nothing(monkeypatch):
     # Crowded frames are split into smaller blocks (memory grows as K^2 per frame); the
     # estimates are computed per frame, so several blocks give what one call per frame gives.

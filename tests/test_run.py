@@ -113,7 +113,7 @@ def test_bad_scenario_writes_nothing(tmp_path, capsys, yaml_text, needle):
 def test_interrupted_run_exits_130_and_leaves_no_results(tmp_path, capsys, monkeypatch):
     import harness.run
 
-    real, calls = harness.run.localize_frames, []
+    real, calls = harness.run.start_frames, []
 
     def interrupt_second_chunk(*args, **kwargs):
         calls.append(1)
@@ -121,7 +121,7 @@ def test_interrupted_run_exits_130_and_leaves_no_results(tmp_path, capsys, monke
             raise KeyboardInterrupt
         return real(*args, **kwargs)
 
-    monkeypatch.setattr(harness.run, "localize_frames", interrupt_second_chunk)
+    monkeypatch.setattr(harness.run, "start_frames", interrupt_second_chunk)
     (tmp_path / "small.yaml").write_text(SMALL)
     out = tmp_path / "run"
     # 100-frame chunks: the second chunk's localization is interrupted, after rows were streamed

@@ -25,17 +25,19 @@ one.
 from __future__ import annotations
 
 import os
-from concurrent.futures import ThreadPoolExecutor
+import time
+from concurrent.futures import Executor
 from dataclasses import dataclass
+from functools import partial
 from typing import Literal
 
 import numpy as np
 import scipy.fft
 
+from harness.localize.parallel import map_blocks, peak_rss_mb, resolve_threads, thread_map
 from harness.radar.waveform import code_spectrum
 
-__all__ = ["Estimates", "estimate", "ESTIMATORS", "DEFAULT_GRID", "FRAME_BLOCK", "block_frames", "resolve_threads",
-           "thread_map"]
+__all__ = ["Estimates", "estimate", "ESTIMATORS", "DEFAULT_GRID", "FRAME_BLOCK", "block_frames"]
 
 EstimatorName = Literal["fft", "nomp"]
 ESTIMATORS: tuple[str, ...] = ("fft", "nomp")
@@ -86,32 +88,6 @@ def block_frames(num_targets: int) -> int:
     at those K a frame costs milliseconds, so smaller blocks cost no speed.
     """
     return int(max(16, min(FRAME_BLOCK, FRAME_BLOCK * 196 // max(int(num_targets), 1) ** 2)))
-
-
-def resolve_threads(workers: int | None, blocks: int) -> int:
-    """Threads for ``blocks`` blocks of frames: ``workers`` (negative counts back from the
-    number of CPUs, as in :mod:`scipy.fft`), None for all CPUs, never more than ``blocks``."""
-    cpus = os.cpu_count() or 1
-    n = cpus if workers is None else (int(workers) if workers >= 0 else cpus + 1 + int(workers))
-    if n < 1:
-        raise ValueError(f"workers must be a positive thread count or -1 .. -{cpus}, got {workers}")
-    return min(n, blocks)
-
-
-def thread_map(fn, items, threads: int) -> list:
-    """``[fn(x) for x in items]`` on ``threads`` threads, in order, with BLAS on one thread meanwhile.
-
-    numpy releases the GIL in its loops, so independent blocks of frames run in parallel;
-    OpenBLAS would otherwise start its own threads inside each of ours and spin against them
-    (2 x 2 threads on 2 cores). The limit (:mod:`threadpoolctl`) is lifted on return.
-    """
-    items = list(items)
-    if threads <= 1 or len(items) <= 1:
-        return [fn(x) for x in items]
-    from threadpoolctl import threadpool_limits
-
-    with threadpool_limits(limits=1, user_api="blas"), ThreadPoolExecutor(threads) as pool:
-        return list(pool.map(fn, items))
 
 
 def _wrap(nu, u):
@@ -458,6 +434,7 @@ def estimate(
     max_joint_iterations: int = 20,
     max_iterations: int = 30,
     workers: int | None = None,
+    executor: Executor | None = None,
 ) -> Estimates:
     """Estimate K delays, DOAs and amplitudes per frame by successive cancellation.
 
@@ -490,6 +467,9 @@ def estimate(
         Threads over blocks of :func:`block_frames` frames (a single block passes it to
         :mod:`scipy.fft` instead); negative values count back from the number of CPUs as in
         :mod:`scipy.fft`. Default: all CPUs. Results do not depend on it.
+    executor : concurrent.futures.Executor, optional
+        Runs the blocks instead of threads, e.g. :func:`harness.localize.parallel.process_pool`
+        (threads gain little here: the GIL, see :mod:`harness.localize.parallel`).
 
     Returns
     -------
@@ -522,18 +502,17 @@ def estimate(
                 joint_iterations=joint_iterations, final_iterations=final_iterations,
                 max_joint_iterations=max_joint_iterations, max_iterations=max_iterations)
     blk = block_frames(K)
-    starts = range(0, F, blk)
-    threads = resolve_threads(workers, len(starts))
-
-    def block(i: int):
-        codes = spectrum if len(spectrum) == 1 else spectrum[i : i + blk]
-        # With threads over blocks, each FFT runs on one thread.
-        return _sequential(y[i : i + blk], codes, fft_workers=1 if threads > 1 else workers, **opts)
-
+    items = [(y[i : i + blk], spectrum if len(spectrum) == 1 else spectrum[i : i + blk]) for i in range(0, F, blk)]
     # Blocks of frames whose working set stays in cache run faster than one pass over all
-    # F; numpy releases the GIL in its loops, so blocks run in parallel threads. Every step
-    # is per frame, so the results depend on neither the block size nor the thread count.
-    parts = thread_map(block, starts, threads)
+    # F. Every step is per frame, so the results depend on neither the block size nor
+    # where the blocks run.
+    if executor is not None:
+        parts = map_blocks(partial(_sequential_block, dict(opts, fft_workers=1)), items, executor=executor)
+    else:
+        threads = resolve_threads(workers, len(items))
+        # With threads over blocks, each FFT runs on one thread.
+        task = partial(_sequential_block, dict(opts, fft_workers=1 if threads > 1 else workers))
+        parts = thread_map(task, items, threads)
     nu, u, amp, power = (np.concatenate(x) for x in zip(*parts))
     dof = max(N * L - 2 * K, 1)
     order = np.argsort(-np.abs(amp), axis=1, kind="stable")
@@ -544,6 +523,22 @@ def estimate(
         amplitude=take(amp),
         noise_var=power / dof,
     )
+
+
+def estimate_task(fixed: dict, item):
+    """:func:`estimate` of ``item = (y, code, K)`` with options ``fixed``, for a worker process.
+
+    Returns the estimates and the worker's report ``(pid, peak RSS MiB, seconds)``.
+    """
+    t0 = time.perf_counter()
+    y, code, k = item
+    est = estimate(y, code, num_targets=k, workers=1, **fixed)
+    return est, (os.getpid(), peak_rss_mb(), time.perf_counter() - t0)
+
+
+def _sequential_block(opts: dict, item):
+    """:func:`_sequential` on ``item = (y, spectrum)``: a picklable task for an executor."""
+    return _sequential(*item, **opts)
 
 
 def _sequential(y, spectrum, *, num_targets, refine, grid, newton_steps, joint_iterations, final_iterations,

@@ -7,12 +7,15 @@ per-system estimates with several association or fusion rules.
 
 from __future__ import annotations
 
+from concurrent.futures import Executor
 from dataclasses import dataclass, field, replace
+from functools import partial
 
 import numpy as np
 
 from harness.localize.associate import ASSOCIATIONS, COST_ASSOCIATIONS, associate
-from harness.localize.estimate import DEFAULT_GRID, ESTIMATORS, Estimates, estimate, resolve_threads, thread_map
+from harness.localize.estimate import DEFAULT_GRID, ESTIMATORS, Estimates, estimate
+from harness.localize.parallel import map_blocks, resolve_threads
 from harness.localize.fuse import FUSIONS, GATE_CHI2, FusionInputs, fuse, pair_chi2, parameter_covariances
 from harness.localize.geometry import bistatic_location, mono_location
 
@@ -118,6 +121,7 @@ def localize(
     num_mono: int,
     num_bi: int,
     options: LocalizerOptions = LocalizerOptions(),
+    executor: Executor | None = None,
 ) -> Localization:
     """Cooperative localization of F frames with Kr mono- and Kc bi-static targets each.
 
@@ -138,6 +142,10 @@ def localize(
     num_mono, num_bi : int
         Kr and Kc.
     options : LocalizerOptions
+    executor : concurrent.futures.Executor, optional
+        Runs blocks of :data:`LOCALIZE_BLOCK` frames (both estimators and :func:`combine`
+        each) instead of ``options.workers`` threads; :func:`harness.localize.parallel.process_pool`
+        is the fast one. Results do not depend on it.
 
     Returns
     -------
@@ -148,20 +156,18 @@ def localize(
     if y_mono.ndim != 3 or y_bi.ndim != 3 or y_mono.shape[:2] != y_bi.shape[:2]:
         raise ValueError(f"y_mono and y_bi must be (F, N, L) with equal F and N, got {y_mono.shape}, {y_bi.shape}")
     F, N = y_mono.shape[:2]
-    threads = resolve_threads(options.workers, -(-F // LOCALIZE_BLOCK))
-    if threads > 1:
-        single = replace(options, workers=1)
+    blocks = range(0, F, LOCALIZE_BLOCK)
+    threads = 1 if executor is not None else resolve_threads(options.workers, len(blocks))
+    if executor is not None and len(blocks) > 0 or threads > 1:
         bcast = np.broadcast_to(np.asarray(broadside_rad, dtype=float), (F,))
-
-        def task(i: int) -> Localization:
+        fixed = dict(bandwidth_hz=bandwidth_hz, num_mono=num_mono, num_bi=num_bi, options=replace(options, workers=1))
+        items = []
+        for i in blocks:
             sl = slice(i, i + LOCALIZE_BLOCK)
-            return localize(
-                y_mono[sl], y_bi[sl], code_mono=_frames(code_mono, sl), code_bi=_frames(code_bi, sl),
-                bandwidth_hz=bandwidth_hz, radar_xy=_frames(radar_xy, sl), coop_xy=_frames(coop_xy, sl),
-                broadside_rad=bcast[sl], num_mono=num_mono, num_bi=num_bi, options=single,
-            )
-
-        parts = thread_map(task, range(0, F, LOCALIZE_BLOCK), threads)
+            items.append(dict(y_mono=y_mono[sl], y_bi=y_bi[sl], code_mono=_frames(code_mono, sl),
+                              code_bi=_frames(code_bi, sl), radar_xy=_frames(radar_xy, sl),
+                              coop_xy=_frames(coop_xy, sl), broadside_rad=bcast[sl]))
+        parts = map_blocks(partial(_localize_block, fixed), items, executor=executor, threads=threads)
         return Localization(
             mono=_concat_estimates([p.mono for p in parts]), bi=_concat_estimates([p.bi for p in parts]),
             **{f: np.concatenate([getattr(p, f) for p in parts]) for f in ("mono_xy", "bi_xy", "match", "coop_xy")},
@@ -174,6 +180,11 @@ def localize(
         code_bi=code_bi, bandwidth_hz=bandwidth_hz, num_antennas=N, association=options.association,
         fusion=options.fusion,
     )
+
+
+def _localize_block(fixed: dict, arrays: dict) -> Localization:
+    """:func:`localize` on one block, in this thread or process: a picklable task."""
+    return localize(**arrays, **fixed)
 
 
 def combine(

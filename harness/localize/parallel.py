@@ -1,0 +1,150 @@
+"""Worker processes for the batched localizer.
+
+Threads do not speed the estimators up: a block of frames is a few hundred numpy calls on
+arrays of a few thousand elements, and the Python between them holds the GIL (two threads
+on two cores measured 1.0-1.25x one thread). Separate processes have no shared lock, and a
+block's inputs (a few MB) cost milliseconds to send against a block's hundreds of
+milliseconds of work, so :func:`process_pool` gives every core a block at a time.
+
+Any :class:`concurrent.futures.Executor` can take the blocks (``executor=`` of
+:func:`harness.localize.estimate.estimate` and :func:`harness.localize.pipeline.localize`),
+including a Dask client's ``get_executor()``; every block is independent and per frame, so
+the results do not depend on it.
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import os
+import resource
+import signal
+import sys
+import time
+from concurrent.futures import Executor, ProcessPoolExecutor, ThreadPoolExecutor
+from functools import partial
+
+__all__ = ["process_pool", "resolve_workers", "resolve_threads", "thread_map", "peak_rss_mb", "map_blocks", "WorkerMemory", "pool_peak_rss_mb"]
+
+
+def resolve_workers(workers: int | None) -> int:
+    """Worker count: ``workers``, None for all CPUs, negative counts back from the CPUs."""
+    cpus = os.cpu_count() or 1
+    n = cpus if workers is None else (int(workers) if workers >= 0 else cpus + 1 + int(workers))
+    if n < 1:
+        raise ValueError(f"workers must be a positive count or -1 .. -{cpus}, got {workers}")
+    return n
+
+
+def resolve_threads(workers: int | None, blocks: int) -> int:
+    """Threads for ``blocks`` blocks of frames: ``workers`` (negative counts back from the
+    number of CPUs, as in :mod:`scipy.fft`), None for all CPUs, never more than ``blocks``."""
+    return min(resolve_workers(workers), blocks)
+
+
+def thread_map(fn, items, threads: int) -> list:
+    """``[fn(x) for x in items]`` on ``threads`` threads, in order, with BLAS on one thread meanwhile.
+
+    numpy releases the GIL in its loops, so independent blocks of frames run in parallel;
+    OpenBLAS would otherwise start its own threads inside each of ours and spin against them
+    (2 x 2 threads on 2 cores). The limit (:mod:`threadpoolctl`) is lifted on return.
+    """
+    items = list(items)
+    if threads <= 1 or len(items) <= 1:
+        return [fn(x) for x in items]
+    from threadpoolctl import threadpool_limits
+
+    with threadpool_limits(limits=1, user_api="blas"), ThreadPoolExecutor(threads) as pool:
+        return list(pool.map(fn, items))
+
+
+def _init_worker() -> None:
+    # Ctrl-C is the parent's to handle: it cancels the queue and shuts the pool down, where
+    # workers of their own would die mid-task, each with a traceback.
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    # One BLAS thread per worker for its whole life: the workers already fill the cores,
+    # and OpenBLAS's own threads would spin against them.
+    from threadpoolctl import threadpool_limits
+
+    threadpool_limits(limits=1, user_api="blas")
+
+
+def process_pool(workers: int | None = None) -> ProcessPoolExecutor:
+    """A pool of ``workers`` localizer processes (default: one per CPU); use it as a context manager.
+
+    The processes are spawned, not forked: the caller may hold a SUMO simulation, BLAS
+    threads or a progress-bar thread, none of which survive a fork. Spawning costs about a
+    second (each worker imports numpy and scipy) once per pool, so make one pool for many
+    calls.
+    """
+    return ProcessPoolExecutor(resolve_workers(workers), mp_context=multiprocessing.get_context("spawn"),
+                               initializer=_init_worker)
+
+
+def peak_rss_mb() -> float:
+    """This process's resident-memory high-water mark, MiB.
+
+    Linux's ``VmHWM`` where there is one: ``ru_maxrss`` survives ``exec``, so a spawned
+    worker's would start at its parent's size when it was spawned.
+    """
+    try:
+        with open("/proc/self/status") as fh:
+            for line in fh:
+                if line.startswith("VmHWM:"):
+                    return int(line.split()[1]) / 1024.0  # kB
+    except OSError:
+        pass
+    # ru_maxrss is kilobytes on Linux, bytes on macOS
+    scale = 1.0 if sys.platform == "darwin" else 1024.0
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * scale / 2**20
+
+
+class WorkerMemory:
+    """Peak resident memory per worker process, from the ``(pid, peak MiB)`` tasks report."""
+
+    def __init__(self):
+        self.peaks: dict[int, float] = {}
+
+    def add(self, pid: int, peak_mb: float) -> None:
+        self.peaks[pid] = max(peak_mb, self.peaks.get(pid, 0.0))
+
+    @property
+    def total_mb(self) -> float:
+        """Sum of the workers' peaks: an upper bound of their memory at any one time."""
+        return float(sum(self.peaks.values()))
+
+
+def _report(seconds: float) -> tuple[int, float]:
+    time.sleep(seconds)  # holds this worker so that the next report reaches another
+    return os.getpid(), peak_rss_mb()
+
+
+def pool_peak_rss_mb(executor: Executor, workers: int) -> dict[int, float]:
+    """Peak resident memory (MiB) of each of the ``workers`` processes of ``executor``, by pid.
+
+    Each worker is asked by a task that holds it for a moment, so that the ``2 workers``
+    reports spread over all of them (in practice; a missing worker is simply absent).
+    """
+    return dict(executor.map(_report, [0.05] * (2 * workers)))
+
+
+def _tagged(fn, x):
+    return fn(x), (os.getpid(), peak_rss_mb())
+
+
+def map_blocks(fn, items, *, executor: Executor | None = None, threads: int = 1,
+               memory: WorkerMemory | None = None) -> list:
+    """``[fn(x) for x in items]`` in order: on ``executor`` if given, else on ``threads`` threads.
+
+    ``fn`` must be picklable for a process pool (a module-level function or a
+    :func:`functools.partial` of one). With ``memory``, the executor's workers report their
+    peak resident memory into it.
+    """
+    if executor is None:
+        return thread_map(fn, items, threads)
+    if memory is None:
+        return list(executor.map(fn, items))
+    out = []
+    for result, (pid, peak) in executor.map(partial(_tagged, fn), items):
+        memory.add(pid, peak)
+        out.append(result)
+    return out
