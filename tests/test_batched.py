@@ -83,6 +83,19 @@ def test_process_pool_gives_the_same_results(pool):
         np.testing.assert_array_equal(getattr(one, name), getattr(many, name), err_msg=name)
 
 
+def _blas_threads(_):
+    import threadpoolctl
+
+    return [d["num_threads"] for d in threadpoolctl.threadpool_info() if d["user_api"] == "blas"]
+
+
+def test_pool_workers_run_one_blas_thread(pool):
+    # Two workers on two cores with OpenBLAS's own threads inside each oversubscribe the
+    # machine (the limit must be set after numpy has loaded its BLAS, or it finds nothing).
+    for threads in pool.map(_blas_threads, range(4)):
+        assert threads and set(threads) == {1}, threads
+
+
 def test_large_k_blocks_are_smaller_and_change_nothing(monkeypatch):
     # Crowded frames are split into smaller blocks (memory grows as K^2 per frame); the
     # estimates are computed per frame, so several blocks give what one call per frame gives.

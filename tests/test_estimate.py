@@ -142,7 +142,7 @@ def test_lm_point_equals_explicit_residual(rng, per_frame_codes):
     amp = rng.normal(size=(F, K)) + 1j * rng.normal(size=(F, K))
     y = rng.normal(size=(F, n, l)) + 1j * rng.normal(size=(F, n, l))
     z = model.s.conj()[:, None, :] * y
-    _, _, q, cost = model.point(z, np.sum(np.abs(y) ** 2, axis=(1, 2)), nu, u, amp)
+    *_, q, cost = model.point(z, np.sum(np.abs(y) ** 2, axis=(1, 2)), nu, u, amp)
 
     a, b = model.phases(nu, u)
     r = model.residual(y, amp, a, b)

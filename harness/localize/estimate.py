@@ -184,16 +184,28 @@ class _Model:
         """De-spread unit-amplitude atom conj(s) h = w_l conj(A_p) conj(B_l), (F, N, L)."""
         return a.conj()[:, :, None] * (b.conj() * self.w)[:, None, :]
 
-    def derivatives(self, z, nu, u):
+    def derivatives(self, zr, nu, u):
         """G and its partial derivatives at (nu, u): ``d[:, i, j] = d^i/du^i d^j/dnu^j G``, i, j <= 2.
 
-        Returns ``d`` of shape (F, 3, 3) and the phase vectors ``a`` (F, N), ``b`` (F, L).
+        ``zr`` is the de-spread data in real form, ``[Re z; Im z]`` (F, 2 N, L)
+        (:meth:`real_form`). Returns ``d`` of shape (F, 3, 3) and the phase vectors
+        ``a`` (F, N), ``b`` (F, L).
         """
         a, b = self.phases(nu, u)
-        # Per-frame (batched) products: one big product over all frames would be faster
-        # alone, but OpenBLAS threads it, and its threads spin against ours on a busy machine.
-        zb = z @ (b[:, :, None] * self._dl)  # (F, N, 3)
+        F, N = a.shape
+        # z @ (b dl) as one real product (F, 2N, L) x (F, L, 3 x 2) on the interleaved
+        # (re, im) view: half the time of numpy's complex batched product.
+        bd = b[:, :, None] * self._dl
+        P = zr @ bd.view(float).reshape(F, -1, 6)
+        zb = np.empty((F, N, 3), dtype=complex)
+        np.subtract(P[:, :N, 0::2], P[:, N:, 1::2], out=zb.real)
+        np.add(P[:, :N, 1::2], P[:, N:, 0::2], out=zb.imag)
         return (a[:, None, :] * self._dp) @ zb, a, b
+
+    @staticmethod
+    def real_form(z) -> np.ndarray:
+        """``[Re z; Im z]`` stacked over the antenna axis: (F, N, L) complex -> (F, 2 N, L) real."""
+        return np.concatenate([z.real, z.imag], axis=1)
 
     def newton(self, z, nu, u, *, steps: int, max_step):
         """Newton ascent of |G|^2 from (nu, u), one target per frame, kept only where it improves.
@@ -202,6 +214,7 @@ class _Model:
         leaves the state unchanged, so that frame stays put for the remaining steps.
         """
         dn_max, du_max = max_step
+        z = self.real_form(z)
         d, a, b = self.derivatives(z, nu, u)
         for _ in range(steps):
             G, Gn, Gnn = d[:, 0, 0], d[:, 0, 1], d[:, 0, 2]
@@ -283,6 +296,30 @@ class _Model:
         """The model of frames ``idx`` (itself when all frames share one code)."""
         return self if len(self.s) == 1 else _Model(self.s[idx], len(self.p), len(self.l))
 
+    def data_terms(self, z, a, b):
+        """Data projections ``c^H y`` of the three Jacobian column types, (F, 3, K).
+
+        ``[:, 0]`` holds ``h_k^H y``, ``[:, 1]`` ``((2 pi l) h_k)^H y`` and ``[:, 2]``
+        ``((pi p) h_k)^H y``; ``z`` is the de-spread data, ``a`` (F, K, N), ``b`` (F, K, L).
+        Each target's terms depend on its own phase vectors only.
+        """
+        F, K, _ = a.shape
+        # Antenna sums first (one product for A and pi p A), then both bin sums at once.
+        az = np.concatenate([a, a * (np.pi * self.p)], axis=1) @ z  # (F, 2K, L)
+        az.reshape(F, 2, K, -1)[...] *= b[:, None]
+        qy = az @ self._l_pow  # (F, 2K, 2)
+        return np.stack([qy[:, :K, 0], qy[:, :K, 1], qy[:, K:, 0]], axis=1)
+
+    @staticmethod
+    def residual_terms(yy, amp, ap, bl, qy):
+        """``q = c^H r`` (F, 3, K) and the cost ``||r||^2`` (F,) from data and Gram terms (:meth:`point`)."""
+        # Gram terms (c^H h_j) amp_j for the three column types, in one product
+        gram = np.stack([ap[:, 0] * bl[:, 0], ap[:, 0] * bl[:, 1], ap[:, 1] * bl[:, 0]], axis=1)
+        g_amp = (gram @ amp[:, None, :, None])[..., 0]  # (F, 3, K)
+        ca = amp.conj()
+        cost = yy - 2 * np.einsum("fk,fk->f", ca, qy[:, 0]).real + np.einsum("fk,fk->f", ca, g_amp[:, 0]).real
+        return qy - g_amp, cost
+
     def point(self, z, yy, nu, u, amp):
         """What one LM step needs at (nu, u, amp), without forming the (F, N, L) residual.
 
@@ -294,33 +331,51 @@ class _Model:
         (~1e-16 ||y||^2 absolute), far below the noise power of any noisy frame; it only
         decides whether a step is accepted.
 
-        Returns ``(ap, bl, q, cost)``: the Gram factors, ``q`` (F, 3, K) holding ``h_k^H r``,
+        Returns ``(a, b, ap, bl, qy, q, cost)``: the phase vectors, the Gram factors, the
+        data terms (:meth:`data_terms`), ``q`` (F, 3, K) holding ``h_k^H r``,
         ``((2 pi l) h_k)^H r`` and ``((pi p) h_k)^H r``, and the cost (F,).
         """
-        F, K = nu.shape
         a, b = self.phases(nu, u)
         ap, bl = self.gram_factors(a, b)
-        # Antenna sums first (one product for A and pi p A), then both bin sums at once.
-        az = np.concatenate([a, a * (np.pi * self.p)], axis=1) @ z  # (F, 2K, L)
-        az.reshape(F, 2, K, -1)[...] *= b[:, None]
-        qy = az @ self._l_pow  # (F, 2K, 2)
-        # Gram terms (c^H h_j) amp_j for the three column types, in one product
-        gram = np.stack([ap[:, 0] * bl[:, 0], ap[:, 0] * bl[:, 1], ap[:, 1] * bl[:, 0]], axis=1)
-        g_amp = (gram @ amp[:, None, :, None])[..., 0]  # (F, 3, K)
-        hy = qy[:, :K, 0]
-        cost = yy - 2 * np.einsum("fk,fk->f", amp.conj(), hy).real + np.einsum("fk,fk->f", amp.conj(), g_amp[:, 0]).real
-        q = np.stack([hy, qy[:, :K, 1], qy[:, K:, 0]], axis=1) - g_amp
-        return ap, bl, q, cost
+        qy = self.data_terms(z, a, b)
+        return (a, b, ap, bl, qy, *self.residual_terms(yy, amp, ap, bl, qy))
 
-    def lm_step(self, z, yy, nu, u, amp, ap, bl, q, cost, lam, *, rtol: float = 0.0):
+    def extend(self, z, yy, amp, a, b, prev):
+        """:meth:`point` of n targets from that of the first n0 < n at the same parameters.
+
+        ``prev = (ap, bl, qy)`` of the first n0 (:meth:`point`); ``a``, ``b`` the phase
+        vectors of all n. The data terms of a target and the Gram factors of a pair do not
+        depend on the others, so only the new targets' terms and their columns of Gram
+        factors are computed (the factors are Hermitian: ``ap[m, j, i] = conj(ap[m, i, j])``).
+        """
+        ap0, bl0, qy0 = prev
+        F, n, _ = a.shape
+        n0 = qy0.shape[-1]
+        new_a, new_b = a[:, n0:], b[:, n0:]
+        # Columns n0.. of the factors: sum_p (pi p)^m A_i conj(A_j), sum_l (2 pi l)^m w_l B_i conj(B_j)
+        cols_ap = (a[:, None] * self._p_pow[:, None, :]) @ np.swapaxes(new_a.conj(), 1, 2)[:, None]
+        cols_bl = (b[:, None] * self._wl_pow[:, :, None, :]) @ np.swapaxes(new_b.conj(), 1, 2)[:, None]
+        out = []
+        for old, cols in ((ap0, cols_ap), (bl0, cols_bl)):
+            full = np.empty((F, 3, n, n), dtype=complex)
+            full[:, :, :n0, :n0] = old
+            full[:, :, :, n0:] = cols
+            full[:, :, n0:, :n0] = np.swapaxes(cols[:, :, :n0], 2, 3).conj()
+            out.append(full)
+        ap, bl = out
+        qy = np.concatenate([qy0, self.data_terms(z, new_a, new_b)], axis=2)
+        return (a, b, ap, bl, qy, *self.residual_terms(yy, amp, ap, bl, qy))
+
+    def lm_step(self, z, yy, nu, u, amp, a, b, ap, bl, qy, q, cost, lam, *, rtol: float = 0.0):
         """One Levenberg-Marquardt step of :meth:`joint_refine` on every frame given.
 
         A frame whose step the Gauss-Newton model predicts to lower the cost by at most
         ``rtol`` (relative), taken undamped or nearly (``lam <= 1e-3``), has converged: its
         step is not evaluated and its state stays.
 
-        Returns the new state (nu, u, amp, ap, bl, q, cost, lam), the relative cost decrease
-        per frame (0 where the step was rejected or not taken) and the converged frames.
+        The state is ``(nu, u, amp)``, :meth:`point` there, and the damping ``lam``.
+        Returns the new state, the relative cost decrease per frame (0 where the step was
+        rejected or not taken) and the converged frames.
         """
         F, K = nu.shape
         # Re(column^H r) for the columns h, j h, -j a (2 pi l) h, -j a (pi p) h
@@ -340,7 +395,7 @@ class _Model:
         amp_new = amp + step[:, 0] + 1j * step[:, 1]
         nu_new, u_new = _wrap(nu + step[:, 2], u + step[:, 3])
         idx = np.flatnonzero(~converged)
-        state = [nu, u, amp, ap, bl, q, cost, lam]
+        state = [nu, u, amp, a, b, ap, bl, qy, q, cost, lam]
         decrease = np.zeros(F)
         if idx.size == 0:
             return state, decrease, converged
@@ -355,19 +410,17 @@ class _Model:
         new_state, decrease = self.lm_step_eval(z, yy, nu_new, u_new, amp_new, *state)
         return new_state, decrease, converged
 
-    def lm_step_eval(self, z, yy, nu_new, u_new, amp_new, nu, u, amp, ap, bl, q, cost, lam):
+    def lm_step_eval(self, z, yy, nu_new, u_new, amp_new, *state):
         """Evaluate a proposed step; accept where it lowers the cost (Marquardt's damping update)."""
-        ap_new, bl_new, q_new, cost_new = self.point(z, yy, nu_new, u_new, amp_new)
+        *old, cost, lam = state
+        *new, cost_new = (nu_new, u_new, amp_new, *self.point(z, yy, nu_new, u_new, amp_new))
         ok = cost_new < cost
         decrease = np.where(ok, (cost - cost_new) / np.maximum(np.abs(cost), np.finfo(float).tiny), 0.0)
-        k1, k3 = ok[:, None], ok[:, None, None]
-        return [
-            np.where(k1, nu_new, nu), np.where(k1, u_new, u), np.where(k1, amp_new, amp),
-            np.where(ok[:, None, None, None], ap_new, ap), np.where(ok[:, None, None, None], bl_new, bl),
-            np.where(k3, q_new, q), np.where(ok, cost_new, cost), np.where(ok, lam / 10, lam * 10),
-        ], decrease
+        kept = [np.where(ok.reshape((-1,) + (1,) * (x.ndim - 1)), x_new, x) for x_new, x in zip(new, old)]
+        return [*kept, np.where(ok, cost_new, cost), np.where(ok, lam / 10, lam * 10)], decrease
 
-    def joint_refine(self, y, nu, u, amp, *, iterations: int, max_iterations: int = 0, rtol: float = 1e-5):
+    def joint_refine(self, z, yy, nu, u, amp, *, iterations: int, max_iterations: int = 0, rtol: float = 1e-5,
+                     phases=None, prev=None):
         """Levenberg-Marquardt on all K targets at once: min ||y - sum_k a_k h_k(nu_k, u_k)||^2.
 
         The real parameters per target are (Re a, Im a, nu, u). Every Jacobian column is
@@ -389,12 +442,25 @@ class _Model:
         Each frame's steps depend only on its own data, so the results do not depend on the
         other frames of the batch.
 
-        Returns the refined (nu, u, amp) and their phase vectors (a, b).
+        ``z`` is the de-spread data ``conj(s) y`` and ``yy`` its power ``||y||^2`` (F,).
+        ``phases = (a, b)`` of the starting point saves computing them; with them, ``prev``
+        (the last element of a previous call's result, for the first K - 1 targets at
+        these parameters) saves all but the new target's terms (:meth:`extend`).
+
+        Returns the refined (nu, u, amp), their phase vectors (a, b) and ``(ap, bl, qy)``
+        there, for ``prev`` of the next call.
         """
         F, K = nu.shape
-        z = self.s.conj()[:, None, :] * y
-        yy = _power(y)
-        state = [nu, u, amp, *self.point(z, yy, nu, u, amp), np.full(F, 1e-3)]
+        if phases is None:
+            start = self.point(z, yy, nu, u, amp)
+        elif prev is None:
+            a, b = phases
+            ap, bl = self.gram_factors(a, b)
+            qy = self.data_terms(z, a, b)
+            start = (a, b, ap, bl, qy, *self.residual_terms(yy, amp, ap, bl, qy))
+        else:
+            start = self.extend(z, yy, amp, *phases, prev)
+        state = [nu, u, amp, *start, np.full(F, 1e-3)]
         going = np.ones(F, dtype=bool)
         for it in range(max(iterations, max_iterations)):
             if it < iterations:
@@ -410,8 +476,8 @@ class _Model:
             for x, x_sub in zip(state, sub):
                 x[idx] = x_sub
             going[idx] = ~converged & ((decrease > rtol) | (decrease == 0.0))
-        nu, u, amp = state[:3]
-        return (nu, u, amp, *self.phases(nu, u))
+        nu, u, amp, a, b, ap, bl, qy = state[:8]
+        return nu, u, amp, a, b, (ap, bl, qy)
 
 
 def _power(x) -> np.ndarray:
@@ -561,6 +627,7 @@ def _sequential(y, spectrum, *, num_targets, refine, grid, newton_steps, joint_i
     max_step = (1.0 / m_tau, 2.0 / m_theta)  # one grid cell: stay in the peak's basin
 
     spec = _grid_spectrum(z, m_tau, m_theta, fft_workers)
+    z0, yy, fit = z, _power(y), None  # the data, for the joint fits; the last fit's terms
     for k in range(K):
         flat = np.argmax(np.abs(spec).reshape(F, -1), axis=1)
         i_theta, i_tau = np.divmod(flat, m_tau)
@@ -585,10 +652,11 @@ def _sequential(y, spectrum, *, num_targets, refine, grid, newton_steps, joint_i
         # a strong target biased by an undetected neighbour would otherwise leave a residual
         # peak stronger than a weak target (NOMP's cyclic step, done jointly).
         last = n == K
-        nu[:, :n], u[:, :n], amp[:, :n], a[:, :n], b[:, :n] = model.joint_refine(
-            y, nu[:, :n], u[:, :n], amp[:, :n],
+        nu[:, :n], u[:, :n], amp[:, :n], a[:, :n], b[:, :n], fit = model.joint_refine(
+            z0, yy, nu[:, :n], u[:, :n], amp[:, :n],
             iterations=joint_iterations + (final_iterations if last else 0),
             max_iterations=max_iterations if last else max_joint_iterations,
+            phases=(a[:, :n], b[:, :n]), prev=fit,
         )
         r = model.residual(y, amp[:, :n], a[:, :n], b[:, :n])
         if last:

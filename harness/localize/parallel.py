@@ -62,7 +62,12 @@ def _init_worker() -> None:
     # workers of their own would die mid-task, each with a traceback.
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     # One BLAS thread per worker for its whole life: the workers already fill the cores,
-    # and OpenBLAS's own threads would spin against them.
+    # and OpenBLAS's own threads would spin against them. The variables reach BLAS
+    # libraries loaded from now on (scipy's, say); threadpoolctl those loaded already (by
+    # the parent's main module, which a spawned worker imports first), numpy's included.
+    for var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+        os.environ[var] = "1"
+    import numpy  # noqa: F401
     from threadpoolctl import threadpool_limits
 
     threadpool_limits(limits=1, user_api="blas")
