@@ -140,16 +140,36 @@ class ErrorAccumulator:
                                            "gain_vs_mono"])
 
     def timeseries(self, *, bin_s: float):
-        """``bin_start_s, method, rmse_m, median_m, p90_m, targets`` per time bin and method."""
+        """``bin_start_s, method, rmse_m, median_m, p90_m, targets`` per time bin and method.
+
+        Rows sorted by bin, then method name (as :func:`harness.io.results.timeseries`);
+        quantiles interpolate linearly between order statistics, as pandas does. Computed
+        with sorted numpy arrays: a pandas groupby over an hour's three million rows held
+        their method names as Python strings and took 430 MB more.
+        """
         import pandas as pd
 
         if not bin_s > 0:
             raise ValueError(f"bin_s must be positive, got {bin_s}")
         time_s, method, err = self._columns()
         ok = np.isfinite(err)
-        t = pd.DataFrame({"bin_start_s": np.floor(time_s[ok] / bin_s) * bin_s,
-                          "method": np.asarray(self.methods)[method[ok]], "err_m": err[ok]})
-        g = t.groupby(["bin_start_s", "method"], sort=True)["err_m"]
-        out = pd.DataFrame({"rmse_m": g.apply(lambda e: float(np.sqrt(np.mean(e**2)))), "median_m": g.median(),
-                            "p90_m": g.quantile(0.9), "targets": g.size()})
-        return out.reset_index()
+        names = np.asarray(self.methods)
+        rank = np.argsort(np.argsort(names))  # each method's place in name order
+        bins, b = np.unique(np.floor(time_s[ok] / bin_s), return_inverse=True)
+        key = b * len(names) + rank[method[ok]]
+        order = np.lexsort((err[ok], key))
+        key, e = key[order], err[ok][order]
+        keys, start, count = np.unique(key, return_index=True, return_counts=True)
+
+        def quantile(p: float) -> np.ndarray:
+            pos = (count - 1) * p
+            lo = np.floor(pos).astype(np.int64)
+            hi = np.minimum(lo + 1, count - 1)
+            return e[start + lo] + (e[start + hi] - e[start + lo]) * (pos - lo)
+
+        rmse = np.sqrt(np.add.reduceat(e**2, start) / count) if e.size else np.empty(0)
+        return pd.DataFrame({
+            "bin_start_s": bins[keys // len(names)] * bin_s,
+            "method": np.sort(names)[keys % len(names)],
+            "rmse_m": rmse, "median_m": quantile(0.5), "p90_m": quantile(0.9), "targets": count,
+        })

@@ -113,6 +113,9 @@ def error_over_time(path: Path, series: pd.DataFrame, title: str):
     plt.close(fig)
 
 
+_CDF_POINTS = 4000
+
+
 def error_cdf(path: Path, errors: dict[str, np.ndarray], title: str):
     """Empirical CDF of the location error per method (log x axis)."""
     plt = _pyplot()
@@ -120,7 +123,10 @@ def error_cdf(path: Path, errors: dict[str, np.ndarray], title: str):
     for method, e in errors.items():
         e = np.sort(e[np.isfinite(e)])
         if e.size:
-            ax.plot(np.maximum(e, 1e-6), np.arange(1, e.size + 1) / e.size, label=f"{method} (n={e.size})",
+            # A few thousand order statistics draw the same curve at this size as all of an
+            # hour's million errors, for a fraction of matplotlib's memory.
+            i = np.unique(np.linspace(0, e.size - 1, min(e.size, _CDF_POINTS)).round().astype(np.int64))
+            ax.plot(np.maximum(e[i], 1e-6), (i + 1) / e.size, label=f"{method} (n={e.size})",
                     color=_METHOD_COLORS.get(method))
     ax.set_xscale("log")
     ax.set_xlabel("location error [m]")
