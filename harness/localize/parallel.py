@@ -21,9 +21,9 @@ import signal
 import sys
 import time
 from concurrent.futures import Executor, ProcessPoolExecutor, ThreadPoolExecutor
-from functools import partial
 
-__all__ = ["process_pool", "resolve_workers", "resolve_threads", "thread_map", "peak_rss_mb", "map_blocks", "WorkerMemory", "pool_peak_rss_mb"]
+__all__ = ["process_pool", "map_blocks", "thread_map", "resolve_workers", "resolve_threads", "peak_rss_mb",
+           "pool_peak_rss_mb", "WorkerMemory"]
 
 
 def resolve_workers(workers: int | None) -> int:
@@ -44,9 +44,10 @@ def resolve_threads(workers: int | None, blocks: int) -> int:
 def thread_map(fn, items, threads: int) -> list:
     """``[fn(x) for x in items]`` on ``threads`` threads, in order, with BLAS on one thread meanwhile.
 
-    numpy releases the GIL in its loops, so independent blocks of frames run in parallel;
-    OpenBLAS would otherwise start its own threads inside each of ours and spin against them
-    (2 x 2 threads on 2 cores). The limit (:mod:`threadpoolctl`) is lifted on return.
+    numpy releases the GIL inside its loops only, so blocks of the estimators gain little
+    (1.0-1.25x on two cores; :func:`process_pool` is the fast way). OpenBLAS would otherwise
+    start its own threads inside each of ours and spin against them (2 x 2 threads on
+    2 cores). The limit (:mod:`threadpoolctl`) is lifted on return.
     """
     items = list(items)
     if threads <= 1 or len(items) <= 1:
@@ -132,24 +133,12 @@ def pool_peak_rss_mb(executor: Executor, workers: int) -> dict[int, float]:
     return dict(executor.map(_report, [0.05] * (2 * workers)))
 
 
-def _tagged(fn, x):
-    return fn(x), (os.getpid(), peak_rss_mb())
-
-
-def map_blocks(fn, items, *, executor: Executor | None = None, threads: int = 1,
-               memory: WorkerMemory | None = None) -> list:
+def map_blocks(fn, items, *, executor: Executor | None = None, threads: int = 1) -> list:
     """``[fn(x) for x in items]`` in order: on ``executor`` if given, else on ``threads`` threads.
 
     ``fn`` must be picklable for a process pool (a module-level function or a
-    :func:`functools.partial` of one). With ``memory``, the executor's workers report their
-    peak resident memory into it.
+    :func:`functools.partial` of one).
     """
     if executor is None:
         return thread_map(fn, items, threads)
-    if memory is None:
-        return list(executor.map(fn, items))
-    out = []
-    for result, (pid, peak) in executor.map(partial(_tagged, fn), items):
-        memory.add(pid, peak)
-        out.append(result)
-    return out
+    return list(executor.map(fn, items))
