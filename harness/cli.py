@@ -26,6 +26,8 @@ def default_scenario() -> Path:
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
+    from concurrent.futures.process import BrokenProcessPool
+
     from harness.config import load_scenario
     from harness.run import run_scenario
 
@@ -44,6 +46,10 @@ def _cmd_run(args: argparse.Namespace) -> int:
         # the streamed files are removed on the way out; no manifest marks the run incomplete
         print(f"harness: interrupted; {out}/ holds no results of this run", file=sys.stderr)
         return 130
+    except BrokenProcessPool:
+        print(f"harness: error: a localizer worker process died (killed, or out of memory: fewer --workers, "
+              f"or 0, need less); {out}/ holds no results of this run", file=sys.stderr)
+        return 1
     m = result.manifest
     print(f"\n{scenario.name}: seed {m['seed']}, {m['counts']['frames']} frames "
           f"({m['counts']['frames_no_targets']} without targets, {m['counts']['frames_no_coop']} without a "

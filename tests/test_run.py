@@ -133,3 +133,20 @@ def test_interrupted_run_exits_130_and_leaves_no_results(tmp_path, capsys, monke
     assert "interrupted" in err and "Traceback" not in err
     left = sorted(p.name for p in out.iterdir() if p.is_file()) if out.exists() else []
     assert left == [], left  # no partial or half-written result files
+
+
+def test_dead_worker_gives_one_line_and_exit_1(tmp_path, capsys, monkeypatch):
+    # A worker killed mid-run (by the OOM killer, say) breaks the pool; what the user sees is
+    # one line, not the pool's traceback. (Killing a real worker: the same BrokenProcessPool.)
+    from concurrent.futures.process import BrokenProcessPool
+
+    import harness.run
+
+    def broken(*args, **kwargs):
+        raise BrokenProcessPool("A process in the process pool was terminated abruptly")
+
+    monkeypatch.setattr(harness.run, "run_scenario", broken)
+    (tmp_path / "small.yaml").write_text(SMALL)
+    assert main(["run", str(tmp_path / "small.yaml"), "--out", str(tmp_path / "run"), "--quiet"]) == 1
+    err = capsys.readouterr().err
+    assert len(err.strip().splitlines()) == 1 and "worker process died" in err and "Traceback" not in err, err
