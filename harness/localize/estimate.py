@@ -320,7 +320,7 @@ class _Model:
         cost = yy - 2 * np.einsum("fk,fk->f", ca, qy[:, 0]).real + np.einsum("fk,fk->f", ca, g_amp[:, 0]).real
         return qy - g_amp, cost
 
-    def point(self, z, yy, nu, u, amp):
+    def point(self, z, yy, nu, u, amp, *, phases=None):
         """What one LM step needs at (nu, u, amp), without forming the (F, N, L) residual.
 
         With ``r = y - sum_j amp_j h_j``, every data term is a projection of the de-spread
@@ -331,11 +331,12 @@ class _Model:
         (~1e-16 ||y||^2 absolute), far below the noise power of any noisy frame; it only
         decides whether a step is accepted.
 
+        ``phases = (a, b)`` at (nu, u), if known, are not computed again.
         Returns ``(a, b, ap, bl, qy, q, cost)``: the phase vectors, the Gram factors, the
         data terms (:meth:`data_terms`), ``q`` (F, 3, K) holding ``h_k^H r``,
         ``((2 pi l) h_k)^H r`` and ``((pi p) h_k)^H r``, and the cost (F,).
         """
-        a, b = self.phases(nu, u)
+        a, b = self.phases(nu, u) if phases is None else phases
         ap, bl = self.gram_factors(a, b)
         qy = self.data_terms(z, a, b)
         return (a, b, ap, bl, qy, *self.residual_terms(yy, amp, ap, bl, qy))
@@ -451,13 +452,8 @@ class _Model:
         there, for ``prev`` of the next call.
         """
         F, K = nu.shape
-        if phases is None:
-            start = self.point(z, yy, nu, u, amp)
-        elif prev is None:
-            a, b = phases
-            ap, bl = self.gram_factors(a, b)
-            qy = self.data_terms(z, a, b)
-            start = (a, b, ap, bl, qy, *self.residual_terms(yy, amp, ap, bl, qy))
+        if phases is None or prev is None:
+            start = self.point(z, yy, nu, u, amp, phases=phases)
         else:
             start = self.extend(z, yy, amp, *phases, prev)
         state = [nu, u, amp, *start, np.full(F, 1e-3)]
