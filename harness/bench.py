@@ -148,7 +148,7 @@ def _measure(method, setup, tr, options, *, per_frame, frames, repeats, workers=
     tracemalloc.start()
     # The working set of one measurement (tracemalloc sees numpy's buffers, in this process
     # only: the pool's blocks run here on one thread); per frame, that of one frame.
-    run(min(frames, 10), None) if per_frame else run(frames, None)
+    run(min(frames, 10) if per_frame else frames, None)
     _, traced = tracemalloc.get_traced_memory()
     tracemalloc.stop()
     return BenchRecord(method, K, frames, frames / float(np.median(times)), float(np.nanmean(np.nanmean(sq, 0))),

@@ -34,7 +34,7 @@ from typing import Literal
 import numpy as np
 import scipy.fft
 
-from harness.localize.parallel import map_blocks, peak_rss_mb, resolve_threads, thread_map
+from harness.localize.parallel import map_blocks, peak_rss_mb, resolve_threads
 from harness.radar.waveform import code_spectrum
 
 __all__ = ["Estimates", "estimate", "ESTIMATORS", "DEFAULT_GRID", "FRAME_BLOCK", "block_frames"]
@@ -568,13 +568,11 @@ def estimate(
     # Blocks of frames whose working set stays in cache run faster than one pass over all
     # F. Every step is per frame, so the results depend on neither the block size nor
     # where the blocks run.
-    if executor is not None:
-        parts = map_blocks(partial(_sequential_block, dict(opts, fft_workers=1)), items, executor=executor)
-    else:
-        threads = resolve_threads(workers, len(items))
-        # With threads over blocks, each FFT runs on one thread.
-        task = partial(_sequential_block, dict(opts, fft_workers=1 if threads > 1 else workers))
-        parts = thread_map(task, items, threads)
+    threads = 1 if executor is not None else resolve_threads(workers, len(items))
+    # Where blocks run side by side, each FFT runs on one thread.
+    fft_workers = 1 if executor is not None or threads > 1 else workers
+    parts = map_blocks(partial(_sequential_block, dict(opts, fft_workers=fft_workers)), items, executor=executor,
+                       threads=threads)
     nu, u, amp, power = (np.concatenate(x) for x in zip(*parts))
     dof = max(N * L - 2 * K, 1)
     order = np.argsort(-np.abs(amp), axis=1, kind="stable")
