@@ -80,6 +80,7 @@ from typing import Literal
 
 import numpy as np
 
+from harness.radar.signal import cis_powers
 from harness.radar.waveform import SPEED_OF_LIGHT_M_S
 
 __all__ = [
@@ -255,13 +256,14 @@ def _fim_nu_theta(nu, theta, amp, pw, n_ant, singular="raise") -> np.ndarray:
     # The sums over antennas and bins of exp(-j pi p (u_k' - u_k)) p^m and of
     # exp(-j 2 pi l (nu_k' - nu_k)) l^m |s_l|^2 are Gram products of per-target phase
     # vectors: O(K (N + L)) exponentials instead of O(K^2 (N + L)).
-    ph_a = np.exp(1j * np.pi * u[..., None] * p)  # (F, K, N)
-    ph_b = np.exp(2j * np.pi * nu[..., None] * l)  # (F, K, L)
-    ph_a_h = np.conj(np.swapaxes(ph_a, -1, -2))
-    ph_b_h = np.conj(np.swapaxes(ph_b, -1, -2))
-    a0, a1, a2 = ((ph_a * p**m) @ ph_a_h for m in range(3))
-    pb = ph_b * pw[:, None, :]
-    b0, b1, b2 = ((pb * l**m) @ ph_b_h for m in range(3))
+    ph_a = cis_powers(np.pi * u, n_ant)  # (F, K, N)
+    ph_b = cis_powers(2 * np.pi * nu, pw.shape[1])  # (F, K, L)
+    # the three powers m in one product each: (F, 3 K, N) @ (F, N, K)
+    powers = np.arange(3)[:, None]
+    a0, a1, a2 = np.moveaxis(((ph_a[:, None] * (p**powers)[:, None]).reshape(f, 3 * k, -1)
+                              @ np.conj(np.swapaxes(ph_a, -1, -2))).reshape(f, 3, k, k), 1, 0)
+    b0, b1, b2 = np.moveaxis(((ph_b[:, None] * (pw[:, None] * l**powers)[:, :, None]).reshape(f, 3 * k, -1)
+                              @ np.conj(np.swapaxes(ph_b, -1, -2))).reshape(f, 3, k, k), 1, 0)
 
     c_nu = -2j * np.pi  # d/dnu of exp(-j 2 pi l nu) per unit l
     c_th = -1j * np.pi * np.cos(theta)  # (F, K): d/dtheta of exp(-j pi p sin theta) per p

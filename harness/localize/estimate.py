@@ -37,6 +37,7 @@ import numpy as np
 import scipy.fft
 
 from harness.localize.parallel import map_blocks, peak_rss_mb, resolve_threads
+from harness.radar.signal import cis_powers
 from harness.radar.waveform import code_spectrum
 
 __all__ = ["Estimates", "estimate", "ESTIMATORS", "DEFAULT_GRID", "FRAME_BLOCK", "block_frames"]
@@ -109,33 +110,6 @@ def _peak_offsets(vals):
 
 def _wrap(nu, u):
     return np.mod(nu, 1.0), np.mod(u + 1.0, 2.0) - 1.0
-
-
-def _cis_powers(x, n: int) -> np.ndarray:
-    """``exp(j m x)`` for ``m = 0 .. n-1``, shape ``x.shape + (n,)``.
-
-    Repeated multiplication by ``exp(j x)`` costs one complex product per entry where
-    ``np.exp`` costs a complex exponential (six times slower); the phase error grows as
-    ``m eps``, below 1e-13 rad for the sizes used here.
-    """
-    x = np.asarray(x, dtype=float)
-    if n > 16:
-        # m = q r + s: exp(j m x) = exp(j q r x) exp(j s x) from two short recurrences and
-        # one vectorized outer product; numpy's cumprod is a scalar loop, 4x slower at n = 50.
-        r = next((d for d in range(int(np.sqrt(n)), 1, -1) if n % d == 0), int(np.ceil(np.sqrt(n))))
-        lo = _cis_powers(x, r)
-        hi = _cis_powers(r * x, -(-n // r))
-        out = (hi[..., :, None] * lo[..., None, :]).reshape(x.shape + (-1,))
-        return out if out.shape[-1] == n else np.ascontiguousarray(out[..., :n])
-    out = np.empty(x.shape + (n,), dtype=complex)
-    out[..., 0] = 1.0
-    if n > 1:
-        step = out[..., 1:]
-        np.cos(x, out=step.real[..., 0])
-        np.sin(x, out=step.imag[..., 0])
-        step[...] = step[..., :1]
-        np.cumprod(step, axis=-1, out=step)
-    return out
 
 
 def _grid_spectrum(z, m_tau: int, m_theta: int, workers) -> np.ndarray:
@@ -220,7 +194,7 @@ class _Model:
 
     def phases(self, nu, u):
         """A_p = exp(j pi p u), B_l = exp(j 2 pi l nu): shapes (..., N), (..., L)."""
-        return _cis_powers(np.pi * u, len(self.p)), _cis_powers(2 * np.pi * nu, len(self.l))
+        return cis_powers(np.pi * u, len(self.p)), cis_powers(2 * np.pi * nu, len(self.l))
 
     @staticmethod
     def matched(z, a, b):

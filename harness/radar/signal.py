@@ -17,7 +17,34 @@ import numpy as np
 
 from harness.radar.waveform import code_spectrum
 
-__all__ = ["atoms", "observe", "noise_var_for_snr"]
+__all__ = ["atoms", "observe", "noise_var_for_snr", "cis_powers"]
+
+
+def cis_powers(x, n: int) -> np.ndarray:
+    """``exp(j m x)`` for ``m = 0 .. n-1``, shape ``x.shape + (n,)``: steering and delay phase vectors.
+
+    Repeated multiplication by ``exp(j x)`` costs one complex product per entry where
+    ``np.exp`` costs a complex exponential (six times slower); the phase error grows as
+    ``m eps``, below 1e-13 rad for the sizes used here.
+    """
+    x = np.asarray(x, dtype=float)
+    if n > 16:
+        # m = q r + s: exp(j m x) = exp(j q r x) exp(j s x) from two short recurrences and
+        # one vectorized outer product; numpy's cumprod is a scalar loop, 4x slower at n = 50.
+        r = next((d for d in range(int(np.sqrt(n)), 1, -1) if n % d == 0), int(np.ceil(np.sqrt(n))))
+        lo = cis_powers(x, r)
+        hi = cis_powers(r * x, -(-n // r))
+        out = (hi[..., :, None] * lo[..., None, :]).reshape(x.shape + (-1,))
+        return out if out.shape[-1] == n else np.ascontiguousarray(out[..., :n])
+    out = np.empty(x.shape + (n,), dtype=complex)
+    out[..., 0] = 1.0
+    if n > 1:
+        step = out[..., 1:]
+        np.cos(x, out=step.real[..., 0])
+        np.sin(x, out=step.imag[..., 0])
+        step[...] = step[..., :1]
+        np.cumprod(step, axis=-1, out=step)
+    return out
 
 
 def _frames_targets(x, name: str) -> np.ndarray:
