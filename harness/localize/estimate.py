@@ -115,8 +115,9 @@ def _wrap(nu, u):
 def _grid_spectrum(z, m_tau: int, m_theta: int, workers) -> np.ndarray:
     """Zero-padded 2-D FFT of de-spread data in single precision, shape (F, M_theta, M_tau).
 
-    Only its peak is used: as the paper's on-grid estimate or as the refinement's start.
-    Single precision can move that peak only between two cells equal to ~1e-7. The axes
+    The paper's method keeps it and takes its peak as the on-grid estimate (the refined
+    path searches chunks instead, :func:`_grid_peaks`). Single precision can move that peak
+    only between two cells equal to ~1e-7. The axes
     are padded and transformed one at a time, so the delay FFT runs on N rows, not M_theta.
     """
     F, N, L = z.shape
@@ -141,8 +142,8 @@ def _grid_peaks(z, m_tau: int, m_theta: int, workers):
     flat = np.empty(F, dtype=np.intp)
     vals = np.empty((F, 5), dtype=np.float32)
     for s in range(0, F, chunk):
-        # single precision: only the peak's cell and the interpolated offset are used, and
-        # the joint fit that follows starts from them (its result does not depend on them)
+        # single precision: only the peak's cell and its offset (to ~1e-6 of a cell) are used,
+        # as the start of the joint fit
         g = scipy.fft.fft(z[s : s + chunk].astype(np.complex64), n=m_tau, axis=2, workers=workers)
         mag = np.abs(scipy.fft.fft(g, n=m_theta, axis=1, overwrite_x=True, workers=workers)).reshape(len(g), -1)
         top = np.argmax(mag, axis=1)
