@@ -27,6 +27,9 @@ def cis_powers(x, n: int) -> np.ndarray:
     ``np.exp`` costs a complex exponential (six times slower); the phase error grows as
     ``m eps``, below 1e-13 rad for the sizes used here.
     """
+    if int(n) != n or n < 1:
+        raise ValueError(f"n must be a positive integer, got {n}")
+    n = int(n)
     x = np.asarray(x, dtype=float)
     if n > 16:
         # m = q r + s: exp(j m x) = exp(j q r x) exp(j s x) from two short recurrences and
