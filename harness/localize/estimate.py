@@ -366,23 +366,29 @@ class _Model:
             return state, decrease, converged
         if idx.size < F:  # evaluate only the frames still moving
             sub = self.take(idx).lm_step_eval(z[idx], yy[idx], nu_new[idx], u_new[idx], amp_new[idx],
-                                              *(x[idx] for x in state))
+                                              predicted[idx], *(x[idx] for x in state))
             state = [x.copy() for x in state]
             for x, x_sub in zip(state, sub[0]):
                 x[idx] = x_sub
             decrease[idx] = sub[1]
             return state, decrease, converged
-        new_state, decrease = self.lm_step_eval(z, yy, nu_new, u_new, amp_new, *state)
+        new_state, decrease = self.lm_step_eval(z, yy, nu_new, u_new, amp_new, predicted, *state)
         return new_state, decrease, converged
 
-    def lm_step_eval(self, z, yy, nu_new, u_new, amp_new, *state):
-        """Evaluate a proposed step; accept where it lowers the cost (Marquardt's damping update)."""
+    def lm_step_eval(self, z, yy, nu_new, u_new, amp_new, predicted, *state):
+        """Evaluate a proposed step; accept where it lowers the cost.
+
+        Damping update: x10 after a rejected step; after an accepted one, by the gain ratio
+        rho = actual / predicted decrease, ``max(1/3, 1 - (2 rho - 1)^3)`` (Nielsen 1999).
+        """
         *old, cost, lam = state
         *new, cost_new = (nu_new, u_new, amp_new, *self.point(z, yy, nu_new, u_new, amp_new))
         ok = cost_new < cost
         decrease = np.where(ok, (cost - cost_new) / np.maximum(np.abs(cost), np.finfo(float).tiny), 0.0)
         kept = [np.where(ok.reshape((-1,) + (1,) * (x.ndim - 1)), x_new, x) for x_new, x in zip(new, old)]
-        return [*kept, np.where(ok, cost_new, cost), np.where(ok, lam / 10, lam * 10)], decrease
+        rho = (cost - cost_new) / np.maximum(predicted, np.finfo(float).tiny)
+        shrink = np.maximum(1 / 3, 1 - (2 * np.clip(rho, 0.0, 1.0) - 1) ** 3)
+        return [*kept, np.where(ok, cost_new, cost), np.where(ok, lam * shrink, lam * 10)], decrease
 
     def joint_refine(self, z, yy, nu, u, amp, *, iterations: int, max_iterations: int = 0, rtol: float = 1e-5,
                      phases=None, prev=None):
