@@ -212,3 +212,25 @@ def test_close_targets_reach_crb(sep_cells):
     assert np.all((r > 0.7) & (r < 1.4)), r
     fixed = ratios(joint_iterations=2, final_iterations=2, max_joint_iterations=0, max_iterations=0)
     assert np.all(fixed > 10), fixed  # the geometry is hard: what the convergence test buys
+
+
+def test_crowded_fit_converges_within_its_iteration_cap():
+    # 20 targets of the bench's crowded scene seen by the bi-static system (several near the
+    # baseline, where delays bunch up): the joint fit must reach, within its default caps,
+    # the residual that 1000 iterations reach. A residual 1e-3 above that is far from
+    # converged (the fit stops at relative decreases of 1e-5). With Marquardt's /10 after
+    # every accepted step the damping oscillated and no frame got there (0 of 24; median
+    # 2.7 % above); the gain-ratio update gets 23 of 24. Fixed seeds, so the count is exact.
+    from harness.bench import random_targets
+    from harness.paper import PaperSetup, paper_codes, simulate_trials
+
+    K = 20
+    rng = np.random.default_rng(np.random.SeedSequence([0, K]))
+    setup = PaperSetup(targets_xy=tuple(map(tuple, random_targets(rng, K))),
+                       amplitude_ratios=tuple(np.linspace(1.0, 0.4, K)))
+    tr = simulate_trials(setup, 20.0, 24, np.random.default_rng(1), paper_codes(0))
+    kw = dict(bandwidth_hz=setup.waveform.bandwidth_hz, num_targets=K, workers=1)
+    capped = estimate(tr.y_bi, tr.code_bi, **kw)
+    long = estimate(tr.y_bi, tr.code_bi, max_iterations=1000, max_joint_iterations=1000, **kw)
+    excess = (capped.noise_var - long.noise_var) / long.noise_var
+    assert np.mean(excess < 1e-3) >= 0.9, np.sort(excess)
