@@ -80,7 +80,7 @@ from typing import Literal
 
 import numpy as np
 
-from harness.radar.signal import cis_powers
+from harness.radar.signal import cis_powers, weighted_grams
 from harness.radar.waveform import SPEED_OF_LIGHT_M_S
 
 __all__ = [
@@ -258,12 +258,9 @@ def _fim_nu_theta(nu, theta, amp, pw, n_ant, singular="raise") -> np.ndarray:
     # vectors: O(K (N + L)) exponentials instead of O(K^2 (N + L)).
     ph_a = cis_powers(np.pi * u, n_ant)  # (F, K, N)
     ph_b = cis_powers(2 * np.pi * nu, pw.shape[1])  # (F, K, L)
-    # the three powers m in one product each: (F, 3 K, N) @ (F, N, K)
     powers = np.arange(3)[:, None]
-    a0, a1, a2 = np.moveaxis(((ph_a[:, None] * (p**powers)[:, None]).reshape(f, 3 * k, -1)
-                              @ np.conj(np.swapaxes(ph_a, -1, -2))).reshape(f, 3, k, k), 1, 0)
-    b0, b1, b2 = np.moveaxis(((ph_b[:, None] * (pw[:, None] * l**powers)[:, :, None]).reshape(f, 3 * k, -1)
-                              @ np.conj(np.swapaxes(ph_b, -1, -2))).reshape(f, 3, k, k), 1, 0)
+    a0, a1, a2 = np.moveaxis(weighted_grams(ph_a, p**powers), 1, 0)
+    b0, b1, b2 = np.moveaxis(weighted_grams(ph_b, pw[:, None] * l**powers), 1, 0)
 
     c_nu = -2j * np.pi  # d/dnu of exp(-j 2 pi l nu) per unit l
     c_th = -1j * np.pi * np.cos(theta)  # (F, K): d/dtheta of exp(-j pi p sin theta) per p

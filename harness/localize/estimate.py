@@ -37,7 +37,7 @@ import numpy as np
 import scipy.fft
 
 from harness.localize.parallel import map_blocks, peak_rss_mb, resolve_threads
-from harness.radar.signal import cis_powers
+from harness.radar.signal import cis_powers, weighted_grams
 from harness.radar.waveform import code_spectrum
 
 __all__ = ["Estimates", "estimate", "ESTIMATORS", "DEFAULT_GRID", "FRAME_BLOCK", "block_frames"]
@@ -217,12 +217,7 @@ class _Model:
         ``ap[f, m, i, j] = sum_p (pi p)^m A_i conj(A_j)`` and ``bl[f, m, i, j] = sum_l
         (2 pi l)^m w_l B_i conj(B_j)``; the Gram matrix is ``h_i^H h_j = ap[:, 0] bl[:, 0]``.
         """
-        F, K, N = a.shape
-        L = b.shape[-1]
-        # All powers in one batched product: (F, 3 K, N) @ (F, N, K), reshaped as a view.
-        ap = (a[:, None] * self._p_pow[:, None, :]).reshape(F, 3 * K, N) @ np.swapaxes(a.conj(), 1, 2)
-        bl = (b[:, None] * self._wl_pow[:, :, None, :]).reshape(F, 3 * K, L) @ np.swapaxes(b.conj(), 1, 2)
-        return ap.reshape(F, 3, K, K), bl.reshape(F, 3, K, K)
+        return weighted_grams(a, self._p_pow), weighted_grams(b, self._wl_pow)
 
     def normal_matrix(self, amp, a, b) -> np.ndarray:
         """Gauss-Newton normal matrix ``Re(J^H J)`` of :meth:`joint_refine`, (F, 4 K, 4 K).
@@ -318,8 +313,8 @@ class _Model:
         n0 = qy0.shape[-1]
         new_a, new_b = a[:, n0:], b[:, n0:]
         # Columns n0.. of the factors: sum_p (pi p)^m A_i conj(A_j), sum_l (2 pi l)^m w_l B_i conj(B_j)
-        cols_ap = (a[:, None] * self._p_pow[:, None, :]) @ np.swapaxes(new_a.conj(), 1, 2)[:, None]
-        cols_bl = (b[:, None] * self._wl_pow[:, :, None, :]) @ np.swapaxes(new_b.conj(), 1, 2)[:, None]
+        cols_ap = weighted_grams(a, self._p_pow, new_a)
+        cols_bl = weighted_grams(b, self._wl_pow, new_b)
         out = []
         for old, cols in ((ap0, cols_ap), (bl0, cols_bl)):
             full = np.empty((F, 3, n, n), dtype=complex)

@@ -17,7 +17,7 @@ import numpy as np
 
 from harness.radar.waveform import code_spectrum
 
-__all__ = ["atoms", "observe", "noise_var_for_snr", "cis_powers"]
+__all__ = ["atoms", "observe", "noise_var_for_snr", "cis_powers", "weighted_grams"]
 
 
 def cis_powers(x, n: int) -> np.ndarray:
@@ -48,6 +48,22 @@ def cis_powers(x, n: int) -> np.ndarray:
         step[...] = step[..., :1]
         np.cumprod(step, axis=-1, out=step)
     return out
+
+
+def weighted_grams(x, weights, right=None) -> np.ndarray:
+    """``out[f, m, i, j] = sum_k weights[f, m, k] x[f, i, k] conj(right[f, j, k])``, shape (F, M, K, J).
+
+    Inner products of phase vectors (antenna or bin index ``k``) under M weightings at once,
+    e.g. the powers ``(pi p)^m`` of a derivative: one batched product ``(F, M K, n) @ (F, n, J)``.
+    ``x`` (F, K, n) complex, ``weights`` (M, n) or (F or 1, M, n) real, ``right`` (F, J, n)
+    (default ``x``).
+    """
+    right = x if right is None else right
+    F, K, n = x.shape
+    weights = np.asarray(weights)
+    M = weights.shape[-2]
+    left = (x[:, None] * weights[..., :, None, :]).reshape(F, M * K, n)
+    return (left @ np.swapaxes(right.conj(), 1, 2)).reshape(F, M, K, -1)
 
 
 def _frames_targets(x, name: str) -> np.ndarray:
