@@ -20,3 +20,17 @@ def test_cis_powers_equal_complex_exponentials(n, rng):
 def test_cis_powers_rejects_bad_n(n):
     with pytest.raises(ValueError, match="positive integer"):
         cis_powers(np.zeros(3), n)
+
+
+@pytest.mark.parametrize("shared_weights", [True, False])
+def test_weighted_grams_equal_their_sums(shared_weights, rng):
+    from harness.radar.signal import weighted_grams
+
+    F, K, J, n, M = 4, 3, 2, 7, 3
+    x = cis_powers(rng.uniform(-np.pi, np.pi, (F, K)), n)
+    right = cis_powers(rng.uniform(-np.pi, np.pi, (F, J)), n)
+    w = rng.random((M, n)) if shared_weights else rng.random((F, M, n))
+    ref = np.einsum("fmk,fik,fjk->fmij", np.broadcast_to(w, (F, M, n)), x, right.conj())
+    np.testing.assert_allclose(weighted_grams(x, w, right), ref, rtol=1e-13, atol=1e-13)
+    gram = weighted_grams(x, w)  # right defaults to x: Hermitian in (i, j)
+    np.testing.assert_allclose(gram, np.conj(np.swapaxes(gram, 2, 3)), rtol=1e-13, atol=1e-13)
