@@ -20,8 +20,8 @@ through its neighbours, and after each detection every target found so far is re
 jointly (Levenberg-Marquardt on all delays, angles and complex amplitudes; NOMP's Newton
 and cyclic refinement steps, done jointly so they converge quadratically). With it a grid
 a few times oversampled serves as well as a fine one. (Newton steps on each new peak
-before the joint fit, as in NOMP, changed no result once the start was interpolated: the
-joint fit converges to the same point, in 14 % less time without them.)
+before the joint fit, as in NOMP, left the bench's MSE unchanged once the start was
+interpolated, and took 14 % of the time.)
 """
 
 from __future__ import annotations
