@@ -226,7 +226,8 @@ def start_frames(batch: FrameBatch, *, scenario: Scenario, options: LocalizerOpt
     fixed = dict(bandwidth_hz=bw, method=options.estimator, grid=options.grid)
     if cfar:
         fixed.update(detection="cfar", pfa=options.pfa, max_targets=options.max_targets)
-    fixed_direct = dict(bandwidth_hz=bw, grid=options.grid)
+    # the joint fit trusts each bi-static delay as far as the reported geometry and clock allow
+    fixed_direct = dict(bandwidth_hz=bw, grid=options.grid, pose=PoseUncertainty.from_config(scenario.pose))
     with profile("localization"):
         if executor is None:
             results = [estimate_task(fixed, (*arrays, k))[0] if kind == "est"

@@ -187,3 +187,51 @@ def test_crb_columns_match_finite_difference_fisher_information():
     np.testing.assert_allclose(bi[0], fd_crb([1]), rtol=1e-4, equal_nan=True)
     np.testing.assert_allclose(joint[0], fd_crb([0, 1]), rtol=1e-4)
     assert np.isnan(bi[0, 1]) and np.all(joint[0] < mono[0])
+
+
+def test_pose_aware_fit_reaches_the_hybrid_bound():
+    # The cooperator's reported position is off by 0.3 m per axis and its clock by 1 ns
+    # (30 cm of path): the bi-static delays carry offsets of ~0.5 m of path, far above their
+    # CRB. Told the pose uncertainty, the joint fit weighs them by what the pose allows and
+    # reaches the per-target hybrid CRB (harness.scene.pose.hybrid_location_crb); not told,
+    # it trusts biased delays.
+    from harness.localize.bounds import location_jacobians, param_crb
+    from harness.scene.pose import PoseUncertainty, bistatic_delay_var_s2, hybrid_location_crb
+
+    rng = np.random.default_rng(5)
+    F = 300
+    radar, coop = np.zeros(2), np.array([25.0, 30.0])
+    targets = np.array([[20.0, 5.0], [35.0, -8.0], [15.0, -3.0]])
+    K = len(targets)
+    amps = np.array([[1.0, 0.8, 0.6], [1.0, 0.8, 0.6]])
+    nv = 0.1
+    unc = PoseUncertainty(position_std_m=0.3, clock_std_s=1e-9)
+    tx = np.broadcast_to(targets, (F, K, 2))
+    theta = doa_rad(tx, radar, 0.0)
+    codes = random_code(rng, L, size=(2, F))
+    ph = np.exp(2j * np.pi * rng.random((2, F, K)))
+    clock = unc.clock_std_s * rng.standard_normal(F)
+    coop_rep = coop + unc.position_std_m * rng.standard_normal((F, 2))
+    kw = dict(bandwidth_hz=BW, num_antennas=N)
+    ys = [observe(delay_mono_s(tx, radar), theta, amps[0] * ph[0], codes[0], noise_var=nv, rng=rng, **kw),
+          observe(delay_bi_s(tx, radar, coop) + clock[:, None], theta, amps[1] * ph[1], codes[1], noise_var=nv,
+                  rng=rng, **kw)]
+
+    def mse(pose, systems=2):
+        est = direct_estimate(ys[:systems], list(codes[:systems]), bandwidth_hz=BW, radar_xy=radar,
+                              coop_xy=coop_rep[:, None] if systems == 2 else np.zeros((F, 0, 2)), num_targets=K,
+                              pose=pose)
+        return match_to_truth(est.xy_m, tx)[1].mean(0)
+
+    pm = param_crb(delay_mono_s(tx, radar), theta, amps[0] * ph[0], codes[0], noise_var=nv, **kw)
+    pb = param_crb(delay_bi_s(tx, radar, coop), theta, amps[1] * ph[1], codes[1], noise_var=nv, **kw)
+    gm, gb = location_jacobians(tx, radar, coop, 0.0)
+    v = bistatic_delay_var_s2(tx, np.zeros((F, 2)), np.broadcast_to(coop, (F, 2)), unc)
+    rel, _ = hybrid_location_crb(pm, pb, gm, gb, pose_delay_var_s2=v, ego_cov_m2=np.zeros((F, K, 2, 2)))
+    bound = np.trace(rel, axis1=-2, axis2=-1).mean(0)
+    aware, ignorant, mono = mse(unc), mse(None), mse(None, systems=1)
+    # 300 trials: the MSE of an efficient estimator scatters by ~ sqrt(2 / 300) = 0.08 of
+    # its bound (a 2-D error); 1.3 is more than three of those above 1.
+    assert np.all(aware < 1.3 * bound), aware / bound
+    assert np.all(aware < mono), (aware, mono)  # cooperation still pays
+    assert np.all(ignorant > 3 * aware), (ignorant, aware)

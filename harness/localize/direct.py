@@ -57,6 +57,7 @@ from harness.localize.parallel import peak_rss_mb
 from harness.localize.geometry import radar_to_world, world_to_radar
 from harness.radar.signal import cis_powers, weighted_grams
 from harness.radar.waveform import SPEED_OF_LIGHT_M_S, code_spectrum
+from harness.scene.pose import PoseUncertainty, bistatic_delay_var_s2
 
 __all__ = ["DirectEstimates", "direct_estimate", "direct_task"]
 
@@ -93,10 +94,11 @@ class DirectEstimates:
     noise_var: np.ndarray
 
 
-def _delays(r, u, q, df):
+def _delays(r, u, q, df, off=None):
     """Normalised delays of every system and their derivatives in (r, u).
 
-    ``r``, ``u`` (F, K); ``q`` (F, S, 2) transmitters in the radar frame; ``df`` (S + 1,).
+    ``r``, ``u`` (F, K); ``q`` (F, S, 2) transmitters in the radar frame; ``df`` (S + 1,);
+    ``off`` (F, S, K) the bi-static delays' pose offsets (normalised), or None.
     Returns ``nu``, ``dnu_dr``, ``dnu_du``, each (F, S + 1, K).
     """
     c = SPEED_OF_LIGHT_M_S
@@ -116,23 +118,53 @@ def _delays(r, u, q, df):
     nu[:, 1:] = (r[:, None] + d - base) * dfb
     dr[:, 1:] = (1.0 + (dx * cos[:, None] + dy * u[:, None]) / d) * dfb
     du[:, 1:] = (r[:, None] * (dy - dx * (u / cos)[:, None]) / d) * dfb
+    if off is not None:
+        nu[:, 1:] += off
     return nu, dr, du
 
 
 class _Joint:
-    """The systems of one block: per-system matched-filter models and the joint LM fit."""
+    """The systems of one block: per-system matched-filter models and the joint LM fit.
 
-    def __init__(self, zs, yys, models, q, df, weights):
+    With ``pose`` (a :class:`harness.scene.pose.PoseUncertainty`) every bi-static delay of
+    every target carries an offset ``d`` (normalised delay) with the Gaussian prior
+    ``N(0, v)``, ``v`` the delay variance the reported geometry and the clock allow
+    (:func:`harness.scene.pose.bistatic_delay_var_s2` at the target); the offsets are fitted
+    with the locations and cost ``prior_scale * d^2 / (2 v)`` (``prior_scale`` (F,): the
+    weighted cost of one unit of negative log-likelihood, 1 when the weights are the inverse
+    noise variances).
+    """
+
+    def __init__(self, zs, yys, models, q, df, weights, pose=None, prior_scale=None):
         self.zs, self.yys, self.models, self.q, self.df = zs, yys, models, q, df
         self.weights = weights  # (F, S + 1): 1 / noise variance of each system
+        self.pose = pose if pose is not None and len(models) > 1 and not pose.is_zero else None
+        self.prior_scale = np.ones(len(q)) if prior_scale is None else prior_scale
+        self.var = None  # (F, S, K): the offsets' prior variance, set by lm
+
+    @property
+    def fits_offsets(self) -> bool:
+        return self.pose is not None
 
     def take(self, idx) -> "_Joint":
-        return _Joint([z[idx] for z in self.zs], [yy[idx] for yy in self.yys],
-                      [m.take(idx) for m in self.models], self.q[idx], self.df, self.weights[idx])
+        j = _Joint([z[idx] for z in self.zs], [yy[idx] for yy in self.yys],
+                   [m.take(idx) for m in self.models], self.q[idx], self.df, self.weights[idx], self.pose,
+                   self.prior_scale[idx])
+        j.var = None if self.var is None else self.var[idx]
+        return j
 
-    def point(self, r, u, amp):
-        """Per-system terms at (r, u, amp): list of (a, b, ap, bl, qy, q, cost), delays, weighted cost."""
-        nu, dr, du = _delays(r, u, self.q, self.df)
+    def offset_var(self, r, u):
+        """Prior variance of each bi-static delay's pose offset at (r, u), (F, S, K), normalised delay^2."""
+        cos = np.sqrt(np.maximum(1.0 - u**2, _MIN_COS**2))
+        p = np.stack([r * cos, r * u], -1)
+        zero = np.zeros((r.shape[0], 2))
+        v = np.stack([bistatic_delay_var_s2(p, zero, self.q[:, s], self.pose) * self.df[s + 1] ** 2
+                      for s in range(self.q.shape[1])], axis=1)
+        return np.maximum(v, 1e-30)
+
+    def point(self, r, u, amp, off):
+        """Per-system terms at (r, u, amp, off): list of (a, b, ap, bl, qy, q, cost), delays, weighted cost."""
+        nu, dr, du = _delays(r, u, self.q, self.df, off if self.fits_offsets else None)
         # one receive array: the steering vectors and their antenna Gram factors are the
         # same for every system (all models share N), so they are computed once
         m0 = self.models[0]
@@ -144,16 +176,22 @@ class _Joint:
             bl = weighted_grams(b, m._wl_pow)
             qy = m.data_terms(z, a, b)
             terms.append((a, b, ap, bl, qy, *m.residual_terms(yy, amp[:, s], ap, bl, qy)))
-        return terms, (dr, du), sum(self.weights[:, s] * t[-1] for s, t in enumerate(terms))
+        cost = sum(self.weights[:, s] * t[-1] for s, t in enumerate(terms))
+        if self.fits_offsets:
+            cost = cost + self.prior_scale * np.sum(off**2 / (2.0 * self.var), axis=(1, 2))
+        return terms, (dr, du), cost
 
-    def normal(self, amp, terms, jac):
-        """Gauss-Newton normal matrix and gradient over (amplitudes per system, r, u).
+    def normal(self, amp, off, terms, jac):
+        """Gauss-Newton normal matrix and gradient over (amplitudes per system, r, u[, offsets]).
 
-        Parameters are type-major: ``Re a_0, Im a_0, ..., Re a_S, Im a_S, r, u``, K each.
+        Parameters are type-major: ``Re a_0, Im a_0, ..., Re a_S, Im a_S, r, u`` and, when
+        the offsets are fitted, ``d_1 .. d_S``, K each. A bi-static offset enters its
+        system's delay with derivative 1, so its rows are that system's delay rows.
         """
         dr, du = jac
         F, n_sys, K = amp.shape
-        P = 2 * n_sys + 2
+        geo = 2 * n_sys  # index of r; u is geo + 1, offset d_s is geo + 1 + s
+        P = geo + 2 + (n_sys - 1 if self.fits_offsets else 0)
         H = np.zeros((F, P, K, P, K))
         g = np.zeros((F, P, K))
         for s, (a, b, ap, bl, qy, q, cost) in enumerate(terms):
@@ -167,42 +205,64 @@ class _Joint:
             i = 2 * s
             H[:, i:i + 2, :, i:i + 2] = M[:, :2, :, :2]
             m_an, m_au = M[:, :2, :, 2], M[:, :2, :, 3]  # (F, 2, K, K): amplitude rows, nu / u columns
-            H[:, i:i + 2, :, -2] = m_an * aj[:, None]
-            H[:, i:i + 2, :, -1] = m_an * bj[:, None] + m_au
-            H[:, -2:, :, i:i + 2] = np.transpose(H[:, i:i + 2, :, -2:], (0, 3, 4, 1, 2))
+            H[:, i:i + 2, :, geo] = m_an * aj[:, None]
+            H[:, i:i + 2, :, geo + 1] = m_an * bj[:, None] + m_au
             m_nn, m_nu, m_un, m_uu = M[:, 2, :, 2], M[:, 2, :, 3], M[:, 3, :, 2], M[:, 3, :, 3]
-            H[:, -2, :, -2] += ai * m_nn * aj
-            H[:, -2, :, -1] += ai * (m_nn * bj + m_nu)
-            H[:, -1, :, -2] += (bi * m_nn + m_un) * aj
-            H[:, -1, :, -1] += bi * (m_nn * bj + m_nu) + m_un * bj + m_uu
+            H[:, geo, :, geo] += ai * m_nn * aj
+            H[:, geo, :, geo + 1] += ai * (m_nn * bj + m_nu)
+            H[:, geo + 1, :, geo] += (bi * m_nn + m_un) * aj
+            H[:, geo + 1, :, geo + 1] += bi * (m_nn * bj + m_nu) + m_un * bj + m_uu
             g_nu = -(am.conj() * q[:, 1]).imag
             g[:, i], g[:, i + 1] = q[:, 0].real, q[:, 0].imag
-            g[:, -2] += dr[:, s] * g_nu
-            g[:, -1] += du[:, s] * g_nu - (am.conj() * q[:, 2]).imag
+            g[:, geo] += dr[:, s] * g_nu
+            g[:, geo + 1] += du[:, s] * g_nu - (am.conj() * q[:, 2]).imag
+            if s and self.fits_offsets:
+                jd = geo + 1 + s
+                H[:, i:i + 2, :, jd] = m_an
+                H[:, jd, :, jd] = m_nn
+                H[:, geo, :, jd] = ai * m_nn
+                H[:, geo + 1, :, jd] = bi * m_nn + m_un
+                H[:, jd, :, geo] = np.swapaxes(H[:, geo, :, jd], 1, 2)
+                H[:, jd, :, geo + 1] = np.swapaxes(H[:, geo + 1, :, jd], 1, 2)
+                g[:, jd] = g_nu
+        # the lower geometry-amplitude blocks are the upper ones' transposes
+        H[:, geo:, :, :geo] = np.transpose(H[:, :geo, :, geo:], (0, 3, 4, 1, 2))
+        if self.fits_offsets:
+            # the prior's half Hessian and half negative gradient: scale d^2 / (2 v)
+            prec = self.prior_scale[:, None, None] / (2.0 * self.var)  # (F, S, K)
+            kk = np.arange(K)
+            for s in range(1, n_sys):
+                H[:, geo + 1 + s, kk, geo + 1 + s, kk] += prec[:, s - 1]
+                g[:, geo + 1 + s] -= prec[:, s - 1] * off[:, s - 1]
         return H.reshape(F, P * K, P * K), g.reshape(F, P * K)
 
-    def lm(self, r, u, amp, *, iterations: int, rtol: float = 1e-5):
-        """Levenberg-Marquardt on all K locations and amplitudes of every frame.
+    def lm(self, r, u, amp, off, *, iterations: int, rtol: float = 1e-5):
+        """Levenberg-Marquardt on all K locations, amplitudes (and offsets) of every frame.
 
         Frames stop when an accepted step lowers the cost by less than ``rtol`` (relative)
         or the Gauss-Newton model predicts that the next lightly damped one would; damping
         x10 after a rejected step, by the gain ratio after an accepted one (Nielsen 1999),
-        as in :meth:`harness.localize.estimate._Model.lm_step_eval`.
+        as in :meth:`harness.localize.estimate._Model.lm_step_eval`. The offsets' prior
+        variance is taken at the starting locations and held during the fit.
         """
         F = r.shape[0]
-        r, u, amp = r.copy(), u.copy(), amp.copy()
-        terms, jac, cost = self.point(r, u, amp)
+        r, u, amp, off = r.copy(), u.copy(), amp.copy(), off.copy()
+        if self.fits_offsets:
+            self.var = self.offset_var(r, u)
+        terms, jac, cost = self.point(r, u, amp, off)
         lam = np.full(F, 1e-3)
         going = np.arange(F)
         sub = self
+        n_sys = amp.shape[1]
+        geo = 2 * n_sys
         for _ in range(iterations):
             if going.size == 0:
                 break
             sub = self.take(going) if going.size < F else self
-            rs, us, amps, costs, lams = r[going], u[going], amp[going], cost[going], lam[going]
+            rs, us, amps, offs, costs, lams = r[going], u[going], amp[going], off[going], cost[going], lam[going]
             ts = terms if going.size == F else [tuple(x[going] for x in t) for t in terms]
             js = jac if going.size == F else tuple(x[going] for x in jac)
-            H, grad = sub.normal(amps, ts, js)
+            H, grad = sub.normal(amps, offs, ts, js)
             n_par = H.shape[-1]
             diag = np.diagonal(H, axis1=1, axis2=2).copy()
             H.reshape(len(going), -1)[:, :: n_par + 1] += (lams[:, None] * diag + 1e-12 * diag.max(1, keepdims=True)
@@ -210,20 +270,20 @@ class _Joint:
             step = np.linalg.solve(H, grad[..., None])[..., 0]
             predicted = np.einsum("fi,fi->f", grad, step) + lams * np.einsum("fi,fi,fi->f", diag, step, step)
             done = (predicted <= rtol * np.abs(costs)) & (lams <= 1e-3)
-            n_sys = amp.shape[1]
-            st = step.reshape(len(going), 2 * n_sys + 2, -1)
-            amp_new = amps + st[:, 0:2 * n_sys:2] + 1j * st[:, 1:2 * n_sys:2]
-            r_new = np.maximum(rs + st[:, -2], _MIN_RANGE_M)
+            st = step.reshape(len(going), n_par // amp.shape[2], -1)
+            amp_new = amps + st[:, 0:geo:2] + 1j * st[:, 1:geo:2]
+            r_new = np.maximum(rs + st[:, geo], _MIN_RANGE_M)
             # the array response is periodic in u with period 2 (u = 1 and u = -1 are one
             # direction at endfire): wrap, as the single-system estimator does
-            u_new = np.mod(us + st[:, -1] + 1.0, 2.0) - 1.0
-            terms_new, jac_new, cost_new = sub.point(r_new, u_new, amp_new)
+            u_new = np.mod(us + st[:, geo + 1] + 1.0, 2.0) - 1.0
+            off_new = offs + st[:, geo + 2:] if self.fits_offsets else offs
+            terms_new, jac_new, cost_new = sub.point(r_new, u_new, amp_new, off_new)
             ok = (cost_new < costs) & ~done
             rho = (costs - cost_new) / np.maximum(predicted, np.finfo(float).tiny)
             shrink = np.maximum(1 / 3, 1 - (2 * np.clip(rho, 0.0, 1.0) - 1) ** 3)
             decrease = np.where(ok, (costs - cost_new) / np.maximum(np.abs(costs), np.finfo(float).tiny), 0.0)
             gi = going[ok]
-            r[gi], u[gi], amp[gi], cost[gi] = r_new[ok], u_new[ok], amp_new[ok], cost_new[ok]
+            r[gi], u[gi], amp[gi], off[gi], cost[gi] = r_new[ok], u_new[ok], amp_new[ok], off_new[ok], cost_new[ok]
             for t, t_new in zip(terms, terms_new):
                 for x, x_new in zip(t, t_new):
                     x[gi] = x_new[ok]
@@ -232,7 +292,7 @@ class _Joint:
             lam[going] = np.where(ok, lams * shrink, lams * 10)
             keep = ~done & ((decrease > rtol) | ~ok) & (lam[going] < 1e12)
             going = going[keep]
-        return r, u, amp, cost
+        return r, u, amp, off, cost
 
 
 def _to_params(i_r, i_theta, m_r: int, m_theta: int, dr_m: float):
@@ -277,13 +337,45 @@ def _bi_cell_maps(q, df, grid, dr_m):
     return maps
 
 
-def _statistic_peaks(zs, scales, maps, grid):
+def _offset_windows(q, df, grid, pose):
+    """Half-widths, in delay cells of each bi-static system's grid, of the search over its pose offset.
+
+    Two standard deviations of the largest delay offset the pose and clock allow anywhere in
+    the frame (``|g| <= 2 / c`` in :func:`harness.scene.pose.bistatic_delay_var_s2`);
+    (F, S) int, 0 without pose.
+    """
+    F, S = q.shape[:2]
+    if pose is None or pose.is_zero or S == 0:
+        return np.zeros((F, S), dtype=int)
+    c = SPEED_OF_LIGHT_M_S
+    base2 = np.sum(q**2, axis=-1)
+    path_std_m = np.sqrt(8 * pose.position_std_m**2 + 4 * pose.heading_std_rad**2 * base2 + (c * pose.clock_std_s)**2)
+    cell_m = c / (df[1:] * grid[0])  # path length of one grid cell of each bi-static system
+    return np.floor(2.0 * path_std_m / cell_m).astype(int)
+
+
+def _max_along_delay(pw, m_tau, windows):
+    """Running maximum over +-w delay cells (circular) of grids (F, M_theta M_tau), w (F,) per frame."""
+    w_max = int(windows.max(initial=0))
+    if w_max == 0:
+        return pw
+    g = pw.reshape(len(pw), -1, m_tau)
+    out = g.copy()
+    for h in range(1, w_max + 1):
+        on = (windows >= h)[:, None, None]
+        np.maximum(out, np.where(on, np.maximum(np.roll(g, h, axis=2), np.roll(g, -h, axis=2)), 0), out=out)
+    return out.reshape(pw.shape)
+
+
+def _statistic_peaks(zs, scales, maps, grid, windows=None):
     """Peak of the combined statistic T(r, u) per frame, with sub-cell offsets.
 
     ``zs`` de-spread residuals per system (F, N, L_s); ``scales`` (F, S + 1) the weight of
     each system's matched-filter power (1 / (sigma_s^2 ||h_s||^2)); ``maps`` the bi-static
     systems' cell maps (:func:`_bi_cell_maps`); ``grid`` (M_tau, M_theta) of every system.
-    The range cells are the mono-static delay cells. Returns the peak's range and angle
+    The range cells are the mono-static delay cells. ``windows`` (F, S): where the pose
+    leaves a bi-static delay uncertain by more than a cell, its power is maximised over
+    that many cells either side (the likelihood ratio maximised over the unknown offset). Returns the peak's range and angle
     cells (float, offsets included), (F,) each.
     """
     F = zs[0].shape[0]
@@ -303,6 +395,8 @@ def _statistic_peaks(zs, scales, maps, grid):
             g = scipy.fft.fft(g, n=m_theta, axis=1, overwrite_x=True).reshape(n, -1)
             pw = g.real**2 + g.imag**2
             pw *= scales[sl, s, None]
+            if s > 0 and windows is not None:
+                pw = _max_along_delay(pw, m_tau, windows[sl, s - 1])
             if s == 0:
                 total = pw[:, mono_cells]
                 continue
@@ -331,6 +425,7 @@ def direct_estimate(
     num_targets: int,
     noise_var=None,
     grid: tuple[int, int] | None = None,
+    pose: PoseUncertainty | None = None,
     max_joint_iterations: int = 20,
     max_iterations: int = 30,
 ) -> DirectEstimates:
@@ -362,6 +457,13 @@ def direct_estimate(
     grid : (M_tau, M_theta), optional
         FFT grid of every system (the range cells are the mono-static delay cells);
         default the ``nomp`` grid.
+    pose : PoseUncertainty, optional
+        How far the reported geometry (``radar_xy``, ``coop_xy``, ``broadside_rad``) and the
+        cooperators' clocks may be off (:mod:`harness.scene.pose`). Each bi-static delay of
+        each target then gets an offset with the prior variance they allow, fitted with the
+        locations (a hybrid maximum-a-posteriori fit): a system is trusted as far as its
+        geometry is known. The mono-static system is pose-free in the radar frame. Default
+        (or all zero): the geometry is exact.
     max_joint_iterations, max_iterations : int
         Levenberg-Marquardt step caps of the re-fits after each detection and of the last.
 
@@ -394,6 +496,8 @@ def direct_estimate(
     broadside = np.broadcast_to(np.asarray(broadside_rad, dtype=float), (F,))
     if int(num_targets) != num_targets or num_targets < 0:
         raise ValueError(f"num_targets must be a non-negative integer, got {num_targets}")
+    if pose is not None and not isinstance(pose, PoseUncertainty):
+        raise TypeError(f"pose must be a PoseUncertainty or None, got {type(pose).__name__}")
     K = int(num_targets)
     m_tau, m_theta = DEFAULT_GRID["nomp"] if grid is None else (int(grid[0]), int(grid[1]))
     if m_tau < max(y.shape[2] for y in ys) or m_theta < N:
@@ -413,7 +517,7 @@ def direct_estimate(
         sl = slice(i, i + blk)
         args = ([y[sl].astype(complex, copy=False) for y in ys], [sp if len(sp) == 1 else sp[sl] for sp in spectra],
                 q[sl], df, K, (m_tau, m_theta))
-        r[sl], u[sl], amp[sl], nv_out[sl] = _block(*args, 1.0 / nv[sl], max_joint_iterations, max_iterations)
+        r[sl], u[sl], amp[sl], nv_out[sl] = _block(*args, 1.0 / nv[sl], max_joint_iterations, max_iterations, pose)
         # Detection weighs the systems by the first guess; where the residuals show the noise
         # levels differ by more than 30x from it (e.g. no guess, one system 40 dB noisier:
         # its noise swamps the combined statistic), detect again under the estimated weights.
@@ -424,7 +528,8 @@ def direct_estimate(
             sub = ([y[redo] for y in args[0]], [sp if len(sp) == 1 else sp[redo] for sp in args[1]], args[2][redo],
                    *args[3:])
             fr = np.arange(F)[sl][redo]
-            r[fr], u[fr], amp[fr], nv_out[fr] = _block(*sub, 1.0 / nv_out[fr], max_joint_iterations, max_iterations)
+            r[fr], u[fr], amp[fr], nv_out[fr] = _block(*sub, 1.0 / nv_out[fr], max_joint_iterations, max_iterations,
+                                                        pose)
     order = np.argsort(-np.sqrt((np.abs(amp) ** 2 / nv_out[:, :, None]).sum(1)), axis=1, kind="stable")
     r = np.take_along_axis(r, order, axis=1)
     u = np.take_along_axis(u, order, axis=1)
@@ -434,9 +539,9 @@ def direct_estimate(
                            amplitude=amp, noise_var=nv_out)
 
 
-def _residual_powers(joint, ys, r, u, amp):
+def _residual_powers(joint, ys, r, u, amp, off):
     """||y_s - model_s||^2 per system, (F, S + 1)."""
-    nu, _, _ = _delays(r, u, joint.q, joint.df)
+    nu, _, _ = _delays(r, u, joint.q, joint.df, off if joint.fits_offsets else None)
     out = []
     for s, (m, y) in enumerate(zip(joint.models, ys)):
         a, b = m.phases(nu[:, s], u)
@@ -444,7 +549,7 @@ def _residual_powers(joint, ys, r, u, amp):
     return np.stack(out, axis=1)
 
 
-def _block(ys, spectra, q, df, K, grid, weights, max_joint_iterations, max_iterations):
+def _block(ys, spectra, q, df, K, grid, weights, max_joint_iterations, max_iterations, pose=None):
     """Successive detection in the position domain and joint re-fits, one block of frames.
 
     Returns r, u (F, K), amplitudes (F, S + 1, K) and each system's noise estimate (F, S + 1).
@@ -453,21 +558,24 @@ def _block(ys, spectra, q, df, K, grid, weights, max_joint_iterations, max_itera
     m_tau, m_theta = grid
     models = [_Model(sp, N, y.shape[2]) for y, sp in zip(ys, spectra)]
     zs = [sp.conj()[:, None, :] * y for y, sp in zip(ys, spectra)]
-    joint = _Joint(zs, [_power(y) for y in ys], models, q, df, weights)
+    joint = _Joint(zs, [_power(y) for y in ys], models, q, df, weights, pose)
     n_sys = len(ys)
-    dof = np.array([N * y.shape[2] - 2 * K for y in ys], dtype=float).clip(1)
+    n_obs = np.array([N * y.shape[2] for y in ys], dtype=float)
+    dof = (n_obs - 2 * K).clip(1)
     dr_m = SPEED_OF_LIGHT_M_S / (2.0 * df[0] * m_tau)
     r = np.zeros((F, K))
     u = np.zeros((F, K))
     amp = np.zeros((F, n_sys, K), dtype=complex)
+    off = np.zeros((F, n_sys - 1, K))
     if K == 0:
         return r, u, amp, np.stack([_power(y) for y in ys], axis=1) / dof
     res = list(ys)  # residuals, not de-spread
     norms = np.stack([np.broadcast_to(m.norm, (F,)) for m in models], axis=1)
     maps = _bi_cell_maps(q, df, grid, dr_m)
+    windows = _offset_windows(q, df, grid, joint.pose)
     for k in range(K):
         res_z = [sp.conj()[:, None, :] * y for y, sp in zip(res, spectra)]
-        i_r, i_t = _statistic_peaks(res_z, weights / norms, maps, grid)
+        i_r, i_t = _statistic_peaks(res_z, weights / norms, maps, grid, windows)
         r[:, k], u[:, k] = _to_params(i_r, i_t, m_tau, m_theta, dr_m)
         r[:, k] = np.maximum(r[:, k], _MIN_RANGE_M)
         nu, _, _ = _delays(r[:, k:k + 1], u[:, k:k + 1], q, df)
@@ -475,38 +583,52 @@ def _block(ys, spectra, q, df, K, grid, weights, max_joint_iterations, max_itera
             a, b = m.phases(nu[:, s, 0], u[:, k])
             amp[:, s, k] = m.matched(res_z[s], a, b) / m.norm
         n = k + 1
+        if joint.fits_offsets:
+            # The prior is in units of the negative log-likelihood: the weighted cost's scale is
+            # w_0 sigma_0^2, with sigma_0^2 the mono-static residual power once the new target's
+            # matched-filter energy is taken out.
+            left = _power(res[0]) - np.abs(amp[:, 0, k]) ** 2 * norms[:, 0]
+            joint.prior_scale = weights[:, 0] * np.maximum(left, 1e-300) / max(n_obs[0] - 2 * n, 1.0)
         if n == 1:
             # The bi-static terms of the statistic are interpolated between delay cells, which
             # places the peak only to ~0.1 m; the first detection is cancelled before any joint
             # fit, so a few steps on it alone (NOMP's Newton step) keep a strong target's
             # leftover from masking the next. Later ones start the joint fit, which refines them.
-            single = _Joint(res_z, [_power(y) for y in res], models, q, df, weights)
-            r[:, :1], u[:, :1], amp[:, :, :1], _ = single.lm(r[:, :1], u[:, :1], amp[:, :, :1],
-                                                             iterations=_SINGLE_ITERATIONS)
+            single = _Joint(res_z, [_power(y) for y in res], models, q, df, weights, pose, joint.prior_scale)
+            r[:, :1], u[:, :1], amp[:, :, :1], off[:, :, :1], _ = single.lm(
+                r[:, :1], u[:, :1], amp[:, :, :1], off[:, :, :1], iterations=_SINGLE_ITERATIONS)
         last = n == K
         if n > 1:
-            r[:, :n], u[:, :n], amp[:, :, :n], _ = joint.lm(
-                r[:, :n], u[:, :n], amp[:, :, :n], iterations=max_iterations if last else max_joint_iterations)
+            r[:, :n], u[:, :n], amp[:, :, :n], off[:, :, :n], _ = joint.lm(
+                r[:, :n], u[:, :n], amp[:, :, :n], off[:, :, :n],
+                iterations=max_iterations if last else max_joint_iterations)
         if last:
             break
-        nu, _, _ = _delays(r[:, :n], u[:, :n], q, df)
+        nu, _, _ = _delays(r[:, :n], u[:, :n], q, df, off[:, :, :n] if joint.fits_offsets else None)
         for s, (m, y) in enumerate(zip(models, ys)):
             a, b = m.phases(nu[:, s], u[:, :n])
             res[s] = m.residual(y, amp[:, s, :n], a, b)
     # The maximum-likelihood weights are the inverse noise variances: re-estimate each
     # system's from its residual and polish the fit under them.
-    nv = np.maximum(_residual_powers(joint, ys, r, u, amp) / dof, 1e-300)
-    # The fit depends on the systems' relative weights only: frames whose relative weights
-    # moved by less than 5 % keep their fit (one receiver, equal noise: most of them).
+    nv = np.maximum(_residual_powers(joint, ys, r, u, amp, off) / dof, 1e-300)
+    # The fit depends on the systems' relative weights only (and, with pose offsets, on the
+    # prior's scale): frames where these moved by less than 5 % keep their fit (one receiver,
+    # equal noise: most of them).
     rel_old = weights / weights[:, :1]
     rel_new = nv[:, :1] / nv
-    moved = np.flatnonzero(np.max(np.abs(np.log(rel_new / rel_old)), axis=1) > 0.05)
+    moved = np.max(np.abs(np.log(rel_new / rel_old)), axis=1) > 0.05
+    if joint.fits_offsets:
+        # the fit used sigma_0^2 = prior_scale / w_0; the residual now says nv_0
+        moved |= np.abs(np.log(joint.prior_scale / weights[:, 0] / nv[:, 0])) > 0.05
+    moved = np.flatnonzero(moved)
     if moved.size:
         sub = joint.take(moved)
         sub.weights = 1.0 / nv[moved]
-        r[moved], u[moved], amp[moved], _ = sub.lm(r[moved], u[moved], amp[moved], iterations=max_iterations)
-        nv[moved] = np.maximum(_residual_powers(sub, [y[moved] for y in ys], r[moved], u[moved], amp[moved])
-                               / dof, 1e-300)
+        sub.prior_scale = np.ones(moved.size)
+        r[moved], u[moved], amp[moved], off[moved], _ = sub.lm(r[moved], u[moved], amp[moved], off[moved],
+                                                               iterations=max_iterations)
+        nv[moved] = np.maximum(_residual_powers(sub, [y[moved] for y in ys], r[moved], u[moved], amp[moved],
+                                                off[moved]) / dof, 1e-300)
     return r, u, amp, nv
 
 
