@@ -208,6 +208,12 @@ class FrameBatch:
         Target in that bi-static system's view (delay in its window, both legs clear).
     extra_amp : (F, X, K) complex
         Amplitudes of the echoes in that system (every scene vehicle with clear legs); 0 elsewhere.
+    extra_reported_coop_xy_m : (F, X, 2) float
+        Their positions as the localizer is told them (each with its own error,
+        :func:`harness.scene.pose.with_pose_errors`); NaN where absent.
+    extra_clock_offset_s : (F, X) float
+        Each one's clock offset, added to the bi-static delays its system's signal carries;
+        0 where absent.
     noise_var : float
         Noise variance per sample the amplitudes are scaled to.
     max_delay_s : float
@@ -251,6 +257,8 @@ class FrameBatch:
     extra_delay_s: np.ndarray
     extra_visible: np.ndarray
     extra_amp: np.ndarray
+    extra_reported_coop_xy_m: np.ndarray
+    extra_clock_offset_s: np.ndarray
     noise_var: float
     max_delay_s: float
 
@@ -308,9 +316,14 @@ class FrameBatch:
 
     @property
     def all_reported_coop_xy_m(self) -> np.ndarray:
-        """(F, 1 + X, 2) cooperators as the localizer is told them: the first with its pose
-        error (:mod:`harness.scene.pose`), the extra ones as they are (not modelled yet)."""
-        return np.concatenate([self.reported_coop_xy_m[:, None], self.extra_coop_xy_m], axis=1)
+        """(F, 1 + X, 2) cooperators as the localizer is told them, each with its own pose
+        error (:mod:`harness.scene.pose`); NaN where absent."""
+        return np.concatenate([self.reported_coop_xy_m[:, None], self.extra_reported_coop_xy_m], axis=1)
+
+    @property
+    def all_clock_offset_s(self) -> np.ndarray:
+        """(F, 1 + X) clock offset of every bi-static system, seconds (0 where absent)."""
+        return np.concatenate([self.clock_offset_s[:, None], self.extra_clock_offset_s], axis=1)
 
     @property
     def all_delay_bi_s(self) -> np.ndarray:
@@ -631,6 +644,8 @@ def make_frames(snapshot: Snapshot, *, radar: RadarConfig, link: LinkBudgetConfi
         extra_delay_s=np.where(scene_mask[None], delay_x, np.nan).transpose(1, 0, 2),
         extra_visible=vis_x.transpose(1, 0, 2),
         extra_amp=amp_x.transpose(1, 0, 2),
+        extra_reported_coop_xy_m=extra_xy.transpose(1, 0, 2).copy(),
+        extra_clock_offset_s=np.zeros((n_f, n_x)),
         noise_var=float(lb.noise_var),
         max_delay_s=float(max_delay),
     )

@@ -16,7 +16,7 @@ extracts as many targets as it has in view.
 
 Random streams (:func:`harness.sim.demand.derive_seeds`): ``egos`` samples the egos,
 ``phases`` the target phases, ``rcs`` the RCS fluctuation, ``pose`` the pose and clock
-errors, ``codes`` each frame's two spreading codes, ``noise`` the receiver noise; all are
+errors of the ego and the first cooperator, ``pose_extra`` those of the further cooperators, ``codes`` each frame's two spreading codes, ``noise`` the receiver noise; all are
 drawn in frame order, so the results do not depend on how frames are batched.
 """
 
@@ -169,8 +169,9 @@ def start_frames(batch: FrameBatch, *, scenario: Scenario, options: LocalizerOpt
                ("bi", 1, batch.visible_bi, batch.delay_bi_s + batch.clock_offset_s[:, None], batch.amp_bi))
     cfar = options.detection == "cfar"
     tasks = []
-    systems += tuple((f"coop{x + 2}", x + 2, batch.extra_visible[:, x], batch.extra_delay_s[:, x],
-                      batch.extra_amp[:, x]) for x in range(n_sys - 2))
+    systems += tuple((f"coop{x + 2}", x + 2, batch.extra_visible[:, x],
+                      batch.extra_delay_s[:, x] + batch.extra_clock_offset_s[:, x, None], batch.extra_amp[:, x])
+                     for x in range(n_sys - 2))
     y_all = noise  # (F, n_sys, N, L): each system's observation, noise plus its visible targets
     for name, col, vis, delay, amp in systems:
         counts = vis.sum(1)
@@ -677,7 +678,8 @@ def _run_into(scenario: Scenario, out: Path, *, progress: bool, chunk_frames: in
     (out / "manifest.json").unlink(missing_ok=True)  # the manifest marks a complete run
     sim = scenario.simulation
     seeds = derive_seeds(sim.seed)
-    rng = {k: np.random.default_rng(seeds[k]) for k in ("egos", "phases", "codes", "noise", "rcs", "pose")}
+    rng = {k: np.random.default_rng(seeds[k]) for k in ("egos", "phases", "codes", "noise", "rcs", "pose",
+                                                        "pose_extra")}
     options = LocalizerOptions(**dataclasses.asdict(scenario.localizer))
     pose_unc = PoseUncertainty.from_config(scenario.pose)
     prof = _Profile()
@@ -746,7 +748,9 @@ def _run_into(scenario: Scenario, out: Path, *, progress: bool, chunk_frames: in
                                     pairing=scenario.pairing, rng=rng["phases"], scene=scenario.scene,
                                     rcs_rng=rng["rcs"])
                 if not pose_unc.is_zero:
-                    batch = with_pose_errors(batch, draw_pose_errors(batch.num_frames, pose_unc, rng=rng["pose"]))
+                    batch = with_pose_errors(batch, draw_pose_errors(
+                        batch.num_frames, pose_unc, rng=rng["pose"], num_extra=scenario.pairing.cooperators - 1,
+                        extra_rng=rng["pose_extra"]))
             with prof("vehicles"):
                 vehicles.add(snap)
             counts["frames"] += batch.num_frames

@@ -61,10 +61,13 @@ def test_demand_deterministic_from_seed(tiny, tmp_path):
 
 def test_derive_seeds_stable_and_independent():
     a, b = derive_seeds(1), derive_seeds(1)
-    assert list(a) == ["sumo", "demand", "egos", "phases", "codes", "noise", "rcs", "pose"]
-    # Streams added at the end leave the earlier ones' seeds unchanged.
-    first = np.random.SeedSequence(1).spawn(6)
-    assert [c.entropy == f.entropy and c.spawn_key == f.spawn_key for c, f in zip(a.values(), first)] == [True] * 6
+    assert list(a) == ["sumo", "demand", "egos", "phases", "codes", "noise", "rcs", "pose", "pose_extra"]
+    # Streams added at the end leave the earlier ones' seeds unchanged (six streams, then rcs
+    # and pose, then pose_extra were appended).
+    first = np.random.SeedSequence(1).spawn(8)
+    assert [c.entropy == f.entropy and c.spawn_key == f.spawn_key for c, f in zip(a.values(), first)] == [True] * 8
+    for c, f in zip(a.values(), first):
+        np.testing.assert_array_equal(c.generate_state(4), f.generate_state(4))
     x = np.random.default_rng(a["phases"]).random(3)
     np.testing.assert_array_equal(x, np.random.default_rng(b["phases"]).random(3))
     assert not np.allclose(x, np.random.default_rng(a["noise"]).random(3))

@@ -9,7 +9,11 @@ statistics as with errors correlated over time):
 - the cooperator's reported (V2V) position ``c^ = c + dc``, ``dc ~ N(0, s_p^2 I)``;
 - the cooperator-ego clock offset ``dt ~ N(0, s_t^2)`` (``clock_std_ns``): the residual
   synchronisation error of the bi-static delay reference, a bias of the measured bi-static
-  delay ``tau_c + dt`` (1 ns = 30 cm of path).
+  delay ``tau_c + dt`` (1 ns = 30 cm of path);
+- each further cooperator (``pairing.cooperators > 1``) has its own reported position error
+  and clock offset, independent of the others', with the same spreads, drawn from a stream
+  of their own (``pose_extra``), so that the ego's and the first cooperator's draws are the
+  same whatever the number of cooperators.
 
 The signal is simulated with the true geometry (plus the clock offset); the localizer works
 with the reported one.
@@ -124,23 +128,56 @@ class PoseErrors:
         Reported minus true cooperator position, metres.
     clock_s : (F,) ndarray
         Cooperator-ego clock offset: added to the measured bi-static delay, seconds.
+    extra_coop_xy_m : (F, X, 2) ndarray
+        Reported minus true position of each further cooperator, metres (X = 0: none).
+    extra_clock_s : (F, X) ndarray
+        Each further cooperator's clock offset, seconds.
     """
 
     ego_xy_m: np.ndarray
     ego_heading_rad: np.ndarray
     coop_xy_m: np.ndarray
     clock_s: np.ndarray
+    extra_coop_xy_m: np.ndarray | None = None
+    extra_clock_s: np.ndarray | None = None
 
 
-def draw_pose_errors(num_frames: int, unc: PoseUncertainty, *, rng: np.random.Generator) -> PoseErrors:
-    """Independent Gaussian errors per frame and vehicle: one (F, 6) draw from `rng`."""
+def draw_pose_errors(num_frames: int, unc: PoseUncertainty, *, rng: np.random.Generator, num_extra: int = 0,
+                     extra_rng: np.random.Generator | None = None) -> PoseErrors:
+    """Independent Gaussian errors per frame and vehicle.
+
+    Parameters
+    ----------
+    num_frames : int
+        F.
+    unc : PoseUncertainty
+    rng : numpy.random.Generator
+        The ego's and the first cooperator's errors: one (F, 6) draw.
+    num_extra : int
+        X, further cooperators per frame (``pairing.cooperators - 1``).
+    extra_rng : numpy.random.Generator
+        Their errors, one (F, X, 3) draw (position, clock); required when ``num_extra > 0``.
+        A stream of its own: `rng`'s draws do not depend on X.
+
+    Returns
+    -------
+    PoseErrors
+    """
     if not isinstance(rng, np.random.Generator):
         raise TypeError(f"rng must be a numpy.random.Generator, got {type(rng).__name__}")
     if int(num_frames) != num_frames or num_frames < 0:
         raise ValueError(f"num_frames must be a non-negative integer, got {num_frames}")
-    z = rng.standard_normal((int(num_frames), 6))
+    if int(num_extra) != num_extra or num_extra < 0:
+        raise ValueError(f"num_extra must be a non-negative integer, got {num_extra}")
+    f, x = int(num_frames), int(num_extra)
+    z = rng.standard_normal((f, 6))
+    if x and not isinstance(extra_rng, np.random.Generator):
+        raise TypeError(f"extra_rng must be a numpy.random.Generator when num_extra > 0, got "
+                        f"{type(extra_rng).__name__}")
+    zx = extra_rng.standard_normal((f, x, 3)) if x else np.zeros((f, 0, 3))
     return PoseErrors(ego_xy_m=unc.position_std_m * z[:, 0:2], ego_heading_rad=unc.heading_std_rad * z[:, 2],
-                      coop_xy_m=unc.position_std_m * z[:, 3:5], clock_s=unc.clock_std_s * z[:, 5])
+                      coop_xy_m=unc.position_std_m * z[:, 3:5], clock_s=unc.clock_std_s * z[:, 5],
+                      extra_coop_xy_m=unc.position_std_m * zx[..., 0:2], extra_clock_s=unc.clock_std_s * zx[..., 2])
 
 
 def _geometry(targets_xy, radar_xy, coop_xy=None):
@@ -247,18 +284,34 @@ def hybrid_location_crb(param_cov_mono, param_cov_bi, jac_mono, jac_bi, *, pose_
 
 
 def with_pose_errors(batch, errors: PoseErrors):
-    """The :class:`harness.frames.FrameBatch` with its reported geometry and clock offset
-    moved by `errors` (frames without a cooperator keep a NaN cooperator)."""
+    """The :class:`harness.frames.FrameBatch` with its reported geometry and clock offsets
+    moved by `errors` (absent cooperators keep a NaN position and a zero offset).
+
+    The further cooperators' errors (``errors.extra_*``, shapes (F, X, 2) and (F, X) with X
+    the batch's) are required when the batch has any; without them they keep the truth.
+    """
     import dataclasses
 
     f = batch.num_frames
+    x = batch.extra_coop_xy_m.shape[1]
     for name in ("ego_xy_m", "coop_xy_m"):
         if getattr(errors, name).shape != (f, 2):
             raise ValueError(f"errors.{name} must have shape ({f}, 2), got {getattr(errors, name).shape}")
+    extra = {}
+    if x:
+        dxy, dt = errors.extra_coop_xy_m, errors.extra_clock_s
+        if dxy is None or np.shape(dxy) != (f, x, 2) or np.shape(dt) != (f, x):
+            raise ValueError(f"errors.extra_coop_xy_m and extra_clock_s must have shapes ({f}, {x}, 2) and "
+                             f"({f}, {x}) for a batch with {x} further cooperators, got "
+                             f"{None if dxy is None else np.shape(dxy)} and {None if dt is None else np.shape(dt)}")
+        present = np.isfinite(batch.extra_coop_xy_m).all(-1)
+        extra = dict(extra_reported_coop_xy_m=batch.extra_coop_xy_m + dxy,
+                     extra_clock_offset_s=np.where(present, dt, 0.0))
     return dataclasses.replace(
         batch,
         reported_ego_xy_m=batch.ego_xy_m + errors.ego_xy_m,
         reported_ego_heading_rad=batch.ego_heading_rad + errors.ego_heading_rad,
         reported_coop_xy_m=batch.coop_xy_m + errors.coop_xy_m,
         clock_offset_s=np.where(np.isfinite(batch.baseline_m), errors.clock_s, 0.0),
+        **extra,
     )

@@ -31,7 +31,7 @@ __all__ = ["SumoInputs", "derive_seeds", "write_sumo_inputs", "random_trips"]
 #: Named random streams derived from the scenario seed, in a fixed order (append only, so
 #: adding a stream never changes another stream's numbers).
 # New streams go at the end: spawn() children are by position, so the others keep their seeds.
-SEED_STREAMS = ("sumo", "demand", "egos", "phases", "codes", "noise", "rcs", "pose")
+SEED_STREAMS = ("sumo", "demand", "egos", "phases", "codes", "noise", "rcs", "pose", "pose_extra")
 
 
 def derive_seeds(seed: int) -> dict[str, np.random.SeedSequence]:
