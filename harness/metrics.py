@@ -154,7 +154,7 @@ def summary_stats(err_m) -> dict[str, float]:
 
 #: Columns of ``summary.csv``.
 SUMMARY_COLUMNS = ["method", "frames", "targets", "rmse_m", "median_m", "p90_m", "p95_m", "gain_vs_mono",
-                   "median_err_over_crb", "rmse_rel_m", "median_rel_m", "p95_rel_m"]
+                   "median_err_over_crb", "rmse_rel_m", "median_rel_m", "p95_rel_m", "median_err_rel_over_crb"]
 
 
 def median_ratio(err_m, crb_m) -> float:
@@ -191,10 +191,11 @@ class ErrorAccumulator:
         self._err: list[np.ndarray] = []
         self._ratio: list[np.ndarray] = []  # err / crb per row (NaN without a bound)
         self._err_rel: list[np.ndarray] = []
+        self._ratio_rel: list[np.ndarray] = []  # err_rel / crb_rel per row
         self._frames = np.zeros(len(self.methods), dtype=np.int64)
         self._pair_ss = np.zeros((len(self.methods), 2))  # sum err_mono^2, sum err^2 over common targets
 
-    def add(self, *, time_s, method, err_m, frame, slot, crb_m=None, err_rel_m=None) -> None:
+    def add(self, *, time_s, method, err_m, frame, slot, crb_m=None, err_rel_m=None, crb_rel_m=None) -> None:
         """Add one chunk of rows covering whole frames.
 
         Parameters
@@ -210,6 +211,9 @@ class ErrorAccumulator:
         err_rel_m : (R,) float, optional
             Relative errors (in the ego's frame, ``targets.csv`` ``err_rel_m``); default
             equal to ``err_m`` (no pose errors).
+        crb_rel_m : (R,) float, optional
+            The relative (ego-frame) location CRB of each row's method
+            (``median_err_rel_over_crb``); default ``crb_m``.
         """
         method = np.asarray(method)
         err = np.asarray(err_m, dtype=float)
@@ -217,9 +221,12 @@ class ErrorAccumulator:
         self._method.append(method.astype(np.int8))
         self._err.append(err)
         crb = np.full(err.shape, np.nan) if crb_m is None else np.asarray(crb_m, dtype=float)
+        err_rel = err if err_rel_m is None else np.asarray(err_rel_m, dtype=float)
+        crb_rel = crb if crb_rel_m is None else np.asarray(crb_rel_m, dtype=float)
         with np.errstate(invalid="ignore", divide="ignore"):
             self._ratio.append(np.where(crb > 0, err / crb, np.nan))
-        self._err_rel.append(err if err_rel_m is None else np.asarray(err_rel_m, dtype=float))
+            self._ratio_rel.append(np.where(crb_rel > 0, err_rel / crb_rel, np.nan))
+        self._err_rel.append(err_rel)
         key = np.asarray(frame, dtype=np.int64) * (int(np.max(slot, initial=0)) + 1) + np.asarray(slot)
         ref = self.methods.index("mono") if "mono" in self.methods else None
         for m in range(len(self.methods)):
@@ -245,19 +252,22 @@ class ErrorAccumulator:
     def summary(self):
         """Columns :data:`SUMMARY_COLUMNS`: ``method, frames, targets, rmse_m, median_m, p90_m,
         p95_m, gain_vs_mono, median_err_over_crb`` of the absolute error, then ``rmse_rel_m, median_rel_m,
-        p95_rel_m`` of the relative one."""
+        p95_rel_m, median_err_rel_over_crb`` of the relative one."""
         import pandas as pd
 
         rows = []
         _, method, _ = self._columns()
         ratio = np.concatenate(self._ratio) if self._ratio else np.empty(0)
         rel = np.concatenate(self._err_rel) if self._err_rel else np.empty(0)
+        ratio_rel = np.concatenate(self._ratio_rel) if self._ratio_rel else np.empty(0)
         for m, (name, err) in enumerate(self.errors().items()):
             ss_ref, ss = self._pair_ss[m]
             rows.append({"method": name, "frames": int(self._frames[m]), "targets": int(np.isfinite(err).sum()),
                          **summary_stats(err), "gain_vs_mono": np.sqrt(ss_ref / ss) if ss > 0 else np.nan,
                          "median_err_over_crb": median_ratio(ratio[method == m], np.ones(int(np.sum(method == m)))),
-                         **relative_stats(rel[method == m])})
+                         **relative_stats(rel[method == m]),
+                         "median_err_rel_over_crb": median_ratio(ratio_rel[method == m],
+                                                                 np.ones(int(np.sum(method == m))))})
         return pd.DataFrame(rows, columns=SUMMARY_COLUMNS)
 
     def timeseries(self, *, bin_s: float):

@@ -51,7 +51,7 @@ from harness.localize.geometry import world_to_radar
 from harness.scene.folding import fold_delay, window_start_bi_s, window_start_mono_s
 from harness.scene.pose import PoseUncertainty, draw_pose_errors, with_pose_errors
 
-__all__ = ["run_scenario", "RunResult", "METHODS", "localize_frames"]
+__all__ = ["run_scenario", "RunResult", "METHODS", "CRB_COLUMNS", "localize_frames"]
 
 METHODS = ("mono", "bi", "coop")
 
@@ -430,9 +430,9 @@ def finish_frames(job: _Job, *, scenario: Scenario, options: LocalizerOptions, p
         "outcome": np.where(np.isfinite(est_xy[:, 0]), "hit", "miss"),
     }
     with profile("bounds"):
-        crb = frame_crbs(batch, codes, bandwidth_hz=bw, num_antennas=N)
-    for m, name in enumerate(("crb_mono_m", "crb_bi_m", "crb_coop_m")):
-        columns[name] = crb[m][frame, slot]
+        crb = frame_crbs(batch, codes, bandwidth_hz=bw, num_antennas=N, pose=pose_unc)
+    for name, c in zip(CRB_COLUMNS, crb):
+        columns[name] = c[frame, slot]
     return columns, (frame, meth, slot)
 
 
@@ -514,7 +514,7 @@ def _finish_detected(job: _Job, *, scenario: Scenario, options: LocalizerOptions
     pick = lambda a, fill: np.where(true, a[frame, ts], fill)  # noqa: E731  (true-target columns)
     true_xy = np.where(true[:, None], batch.target_xy_m[frame, ts], np.nan)
     with profile("bounds"):
-        crb = frame_crbs(batch, codes, bandwidth_hz=bw, num_antennas=N)
+        crb = frame_crbs(batch, codes, bandwidth_hz=bw, num_antennas=N, pose=PoseUncertainty.from_config(scenario.pose))
     columns = {
         "time_s": batch.time_s[frame], "ego_id": batch.ego_id[frame], "coop_id": batch.coop_id[frame],
         "target_id": pick(batch.target_id, ""), "method": np.asarray(METHODS)[meth],
@@ -527,31 +527,39 @@ def _finish_detected(job: _Job, *, scenario: Scenario, options: LocalizerOptions
         "num_coops": batch.num_coops[frame],
         "outcome": np.asarray(outcome, dtype=str),
     }
-    for m, name in enumerate(("crb_mono_m", "crb_bi_m", "crb_coop_m")):
-        columns[name] = pick(crb[m], np.nan)
+    for name, c in zip(CRB_COLUMNS, crb):
+        columns[name] = pick(c, np.nan)
     return columns, (frame, meth, slot)
 
 
-def frame_crbs(batch: FrameBatch, codes: np.ndarray, *, bandwidth_hz: float, num_antennas: int):
-    """Location CRB (sqrt of the trace) of every target slot: mono, bi, all systems; (F, K) each.
+#: targets.csv's bound columns, in :class:`harness.localize.bounds.LocationBounds` order: the
+#: absolute (world-frame) bounds of mono, bi, coop, then the relative (ego-frame) ones.
+CRB_COLUMNS = ("crb_mono_m", "crb_bi_m", "crb_coop_m", "crb_rel_mono_m", "crb_rel_bi_m", "crb_rel_coop_m")
+
+
+def frame_crbs(batch: FrameBatch, codes: np.ndarray, *, bandwidth_hz: float, num_antennas: int,
+               pose: PoseUncertainty | None = None):
+    """Location CRB (sqrt of the trace) of every target slot, (F, K) each: mono, bi, all
+    systems in the world frame, then the same in the ego's frame (:data:`CRB_COLUMNS`).
 
     At the true geometry, amplitudes and noise, each with every target of that system (of
-    all systems, every cooperator included, for the joint bound) as nuisance; NaN where the
-    system does not see it.
-    Frames are batched by target count, so a crowded frame does not pad the others.
+    all systems, every cooperator included, for the joint bound) as nuisance, and with the
+    pose and clock uncertainty `pose` as a Gaussian nuisance (each cooperator its own;
+    :func:`harness.localize.bounds.system_location_bounds`); NaN where the system does not
+    see the target. Frames are batched by target count, so a crowded frame does not pad the others.
     """
-    from harness.localize.bounds import system_location_crbs
+    from harness.localize.bounds import system_location_bounds
 
     F, K = batch.target_mask.shape
-    out = [np.full((F, K), np.nan) for _ in range(3)]
+    out = [np.full((F, K), np.nan) for _ in CRB_COLUMNS]
     for k, idx in batch.groups_by_k().items():
         if k == 0:
             continue
         vis = np.concatenate([batch.visible_mono[idx, None, :k], batch.all_visible_bi[idx, :, :k]], axis=1)
         amp = np.concatenate([batch.amp_mono[idx, None, :k], batch.all_amp_bi[idx, :, :k]], axis=1)
-        res = system_location_crbs(batch.target_xy_m[idx, :k], batch.ego_xy_m[idx], batch.all_coop_xy_m[idx],
-                                   batch.ego_heading_rad[idx], amp, codes[idx], vis, bandwidth_hz=bandwidth_hz,
-                                   num_antennas=num_antennas, noise_var=batch.noise_var)
+        res = system_location_bounds(batch.target_xy_m[idx, :k], batch.ego_xy_m[idx], batch.all_coop_xy_m[idx],
+                                     batch.ego_heading_rad[idx], amp, codes[idx], vis, bandwidth_hz=bandwidth_hz,
+                                     num_antennas=num_antennas, noise_var=batch.noise_var, pose=pose)
         for o, r in zip(out, res):
             o[idx, :k] = r
     return out
@@ -707,9 +715,10 @@ def _run_into(scenario: Scenario, out: Path, *, progress: bool, chunk_frames: in
             fw.write(_frame_rows(job.batch))
             gw.write(job.set_rows)
             set_stats.add(job.set_rows)
-            crb = np.choose(method, [rows["crb_mono_m"], rows["crb_bi_m"], rows["crb_coop_m"]])
+            crb = np.choose(method, [rows[c] for c in CRB_COLUMNS[:3]])
+            crb_rel = np.choose(method, [rows[c] for c in CRB_COLUMNS[3:]])
             stats.add(time_s=rows["time_s"], method=method, err_m=rows["err_m"], frame=frame, slot=slot, crb_m=crb,
-                      err_rel_m=rows["err_rel_m"])
+                      err_rel_m=rows["err_rel_m"], crb_rel_m=crb_rel)
             association[0] += job.association[0]
             association[1] += job.association[1]
 

@@ -29,14 +29,19 @@ __all__ = [
 TARGET_COLUMNS = (
     "time_s", "ego_id", "coop_id", "target_id", "method",
     "ego_x_m", "ego_y_m", "coop_x_m", "coop_y_m", "true_x_m", "true_y_m", "est_x_m", "est_y_m",
-    "err_m", "err_rel_m", "range_m", "snr_mono_db", "snr_bi_db", "crb_mono_m", "crb_bi_m", "crb_coop_m", "num_coops", "outcome",
+    "err_m", "err_rel_m", "range_m", "snr_mono_db", "snr_bi_db", "crb_mono_m", "crb_bi_m", "crb_coop_m",
+    "crb_rel_mono_m", "crb_rel_bi_m", "crb_rel_coop_m", "num_coops", "outcome",
 )
 #: One row per (frame, ego, method): the GOSPA (alpha = 2, p = 2) of the method's estimates
 #: against the targets it should see, and its parts (counts, the hits' summed squared error).
 GOSPA_COLUMNS = ("time_s", "ego_id", "method", "num_true", "num_est", "hits", "missed", "false", "localisation_m2",
                  "gospa_m", "c_m")
-#: The bound each method's ``err_m`` is compared with (``median_err_over_crb``).
+#: The bound each method's ``err_m`` is compared with (``median_err_over_crb``): the absolute
+#: (world-frame) location CRB with the pose uncertainty.
 CRB_COLUMN = {"mono": "crb_mono_m", "bi": "crb_bi_m", "coop": "crb_coop_m"}
+#: The bound each method's ``err_rel_m`` is compared with (``median_err_rel_over_crb``): the
+#: relative (ego-frame) one.
+CRB_REL_COLUMN = {"mono": "crb_rel_mono_m", "bi": "crb_rel_bi_m", "coop": "crb_rel_coop_m"}
 #: One row per (frame, ego): what the frame held, including frames with nothing to localize.
 #: ``num_occluded``: targets whose ego leg is blocked (hidden from the mono-static system);
 #: ``num_occluded_bi``: targets with either leg blocked (hidden from the bi-static system).
@@ -132,7 +137,7 @@ def summarize(targets_csv: str | os.PathLike, methods=None) -> pd.DataFrame:
         localized (same time, ego and target), so > 1 means better than mono-static alone.
     """
     cols = pd.read_csv(targets_csv, nrows=0).columns
-    crb_cols = [c for c in CRB_COLUMN.values() if c in cols]
+    crb_cols = [c for c in (*CRB_COLUMN.values(), *CRB_REL_COLUMN.values()) if c in cols]
     rel_cols = ["err_rel_m"] if "err_rel_m" in cols else []
     t = pd.read_csv(targets_csv, usecols=["time_s", "ego_id", "target_id", "method", "err_m", *rel_cols, *crb_cols],
                     dtype={"ego_id": str, "target_id": str})
@@ -145,11 +150,13 @@ def summarize(targets_csv: str | os.PathLike, methods=None) -> pd.DataFrame:
         both = g[key + ["err_m"]].merge(mono, on=key, suffixes=("", "_mono")).dropna()
         gain = (np.sqrt(np.mean(both["err_m_mono"] ** 2)) / np.sqrt(np.mean(both["err_m"] ** 2))
                 if len(both) and np.any(both["err_m"] > 0) else np.nan)
-        crb = g[CRB_COLUMN[method]].to_numpy() if CRB_COLUMN.get(method) in crb_cols else np.full(len(g), np.nan)
+        crb, crb_rel = (g[col[method]].to_numpy() if col.get(method) in crb_cols else np.full(len(g), np.nan)
+                        for col in (CRB_COLUMN, CRB_REL_COLUMN))
+        err_rel = g["err_rel_m" if rel_cols else "err_m"].to_numpy()
         rows.append({"method": method, "frames": frames, "targets": int(g["err_m"].notna().sum()),
                      **summary_stats(g["err_m"].to_numpy()), "gain_vs_mono": gain,
                      "median_err_over_crb": median_ratio(g["err_m"].to_numpy(), crb),
-                     **relative_stats(g["err_rel_m" if rel_cols else "err_m"].to_numpy())})
+                     **relative_stats(err_rel), "median_err_rel_over_crb": median_ratio(err_rel, crb_rel)})
     table = pd.DataFrame(rows, columns=SUMMARY_COLUMNS)
     gospa_csv = Path(targets_csv).with_name("gospa.csv")
     if gospa_csv.is_file():  # a run's folder: Pd, false estimates and GOSPA per method too

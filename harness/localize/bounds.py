@@ -69,6 +69,15 @@ blocks included. The two systems have independent noise and separate amplitudes,
 ``J_joint = J_loc,mono + J_loc,bi``. The location CRB is the diagonal 2x2 block of the
 inverse; the bound on ``E|x_hat - x|^2`` is its trace (``crb_trace``).
 
+Pose and clock uncertainty (hybrid bound, :func:`system_location_bounds`)
+------------------------------------------------------------------------
+A bi-static system measures ``tau_k + d_k`` with the pose nuisance ``d_k ~ N(0, v_k)``
+(:func:`harness.scene.pose.bistatic_delay_var_s2`). Adding the prior information ``1/v_k``
+on ``d_k`` to the Fisher matrix over (tau, theta, d) and taking the Schur complement of the
+d's gives ``J' = J - J E (E^T J E + V^-1)^-1 E^T J`` on (tau, theta), E selecting the
+delays; it is carried to location as above. That is the bound in the ego's frame; the
+world-frame bound adds the ego's own pose covariance to every target's block.
+
 Scaling: all inverses equilibrate by the diagonal first (tau is in seconds: FIM entries
 ~1e20 s^-2 next to ~1e5 rad^-2), so the inversion error is set by the conditioning of
 the correlation structure, not by the units.
@@ -76,7 +85,7 @@ the correlation structure, not by the units.
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import Literal, NamedTuple
 
 import numpy as np
 
@@ -93,6 +102,8 @@ __all__ = [
     "location_crb",
     "crb_trace",
     "system_location_crbs",
+    "system_location_bounds",
+    "LocationBounds",
 ]
 
 
@@ -593,18 +604,66 @@ def crb_trace(crb) -> np.ndarray:
     return np.trace(crb, axis1=-2, axis2=-1)
 
 
-def system_location_crbs(
+class LocationBounds(NamedTuple):
+    """Location CRBs of every target per system (:func:`system_location_bounds`), metres, (F, K) each.
+
+    ``mono``, ``bi``, ``joint``: the absolute (world-frame) bounds, what ``err_m`` is
+    compared with; ``rel_mono``, ``rel_bi``, ``rel_joint``: the relative (ego-frame)
+    bounds, what ``err_rel_m`` is compared with. Without pose uncertainty the two agree.
+    """
+
+    mono: np.ndarray
+    bi: np.ndarray
+    joint: np.ndarray
+    rel_mono: np.ndarray
+    rel_bi: np.ndarray
+    rel_joint: np.ndarray
+
+
+def _delay_nuisance(fim: np.ndarray, var_s2: np.ndarray) -> np.ndarray:
+    """Information on (tau, theta) left when each measured delay is ``tau_k + d_k``,
+    ``d_k ~ N(0, v_k)`` independent: the Schur complement of the d's in the hybrid FIM.
+
+    ``J - J E (E^T J E + V^-1)^-1 E^T J`` written as
+    ``J - A (W E^T J E W + I)^-1 A^T`` with ``W = V^(1/2)``, ``A = J E W``: defined at
+    ``v = 0`` (gives ``J`` exactly), and the matrix solved is >= I, so well conditioned.
+    Shapes (F, 2K, 2K), (F, K).
+    """
+    k = fim.shape[-1] // 2
+    w = np.sqrt(var_s2)
+    a = fim[:, :, 0::2] * w[:, None, :]                       # J E W, (F, 2K, K)
+    m = a[:, 0::2, :] * w[:, :, None] + np.eye(k)             # W E^T J E W + I
+    out = fim - a @ np.linalg.solve(m, np.swapaxes(a, -1, -2))
+    return 0.5 * (out + np.swapaxes(out, -1, -2))
+
+
+def system_location_bounds(
     targets_xy, radar_xy, coops_xy, broadside_rad, amplitude, codes, visible,
     *,
     bandwidth_hz: float,
     num_antennas: int,
     noise_var,
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Location CRB traces of every target: mono-static, first bi-static system, all systems.
+    pose=None,
+) -> LocationBounds:
+    r"""Location CRBs of every target, mono-static, first bi-static system and all systems,
+    with the pose and clock uncertainty as a Gaussian nuisance (hybrid bound), absolute and relative.
 
     Each system's bound treats every target that system sees as a nuisance (amplitudes
     unknown, inter-target terms included); the joint bound adds all systems' location
     Fisher information over the union of their targets.
+
+    With ``pose``, the delay that bi-static system ``s`` measures for target ``k`` is
+    ``tau + d_{s,k}``, ``d_{s,k} ~ N(0, v_{s,k})`` with
+    ``v = bistatic_delay_var_s2(targets, radar, coop_s, pose)`` at the true geometry (the
+    cooperator's and the ego's position errors, the heading error on the baseline, the
+    clock: :mod:`harness.scene.pose`); the hybrid information on the system's (tau, theta)
+    is the Schur complement of the d's (:func:`_delay_nuisance`). The mono-static system is
+    pose-free in the ego's frame. That gives the relative (ego-frame) bound; the absolute
+    (world) one adds :func:`harness.scene.pose.ego_pose_covariance` (the same for every
+    system) to each target's 2x2 block. The nuisances are taken independent per target and
+    per system (as :func:`harness.scene.pose.hybrid_location_crb`), although one frame's
+    pose error is common to its targets: an estimator that calibrates it from several
+    targets can beat this bound.
 
     Parameters
     ----------
@@ -612,7 +671,8 @@ def system_location_crbs(
         True locations, metres; entries where no system sees the target are ignored.
     radar_xy : array_like, shape (F, 2)
     coops_xy : array_like, shape (F, S, 2)
-        Cooperators' transmitters, S >= 1 (rows of frames without one are ignored).
+        Cooperators' transmitters (true positions), S >= 1 (rows of frames without one are
+        ignored).
     broadside_rad : array_like, shape (F,)
     amplitude : array_like, complex, shape (F, S + 1, K)
         True amplitudes per system (0: mono-static).
@@ -622,13 +682,19 @@ def system_location_crbs(
         Which targets each system sees.
     bandwidth_hz, num_antennas, noise_var
         As in :func:`param_fim` (one noise variance for all systems: one receiver).
+    pose : harness.scene.pose.PoseUncertainty, optional
+        Spreads of the reported geometry and of every cooperator's clock (each cooperator
+        with its own, independent errors); None or all zero: the bounds without pose
+        uncertainty, absolute and relative equal.
 
     Returns
     -------
-    mono, bi, joint : ndarray, shape (F, K)
-        ``sqrt(trace)`` of each target's 2x2 location CRB, metres; NaN where the system(s)
-        do not see the target (or the geometry is singular).
+    LocationBounds
+        ``sqrt(trace)`` of each target's 2x2 location bound, metres; NaN where the
+        system(s) do not see the target (or the geometry is singular).
     """
+    from harness.scene.pose import bistatic_delay_var_s2, ego_pose_covariance
+
     tx = np.array(targets_xy, dtype=float)
     vis = np.asarray(visible, dtype=bool)
     F, K = tx.shape[:2]
@@ -636,6 +702,7 @@ def system_location_crbs(
     radar = np.broadcast_to(np.asarray(radar_xy, float), (F, 2))
     coops = np.asarray(coops_xy, dtype=float)
     anyv = vis.any(1)
+    with_pose = pose is not None and not pose.is_zero
     # placeholder positions for unseen slots: distinct points ahead of the array (masked out)
     ahead = np.stack([10.0 + np.arange(K), np.zeros(K)], -1)
     b = np.broadcast_to(np.asarray(broadside_rad, float), (F,))
@@ -654,13 +721,53 @@ def system_location_crbs(
                             singular="zero", mask=vis[:, s])
         scale = np.tile(np.array([df, 1.0]), K)
         fim = fim * scale[:, None] * scale[None, :] * (2.0 / float(noise_var))
+        if with_pose and s > 0:
+            fim = _delay_nuisance(fim, bistatic_delay_var_s2(tx, radar, coop, pose))
         fims.append(_block_congruence(fim, g))
 
     def traces(fim, seen):
         # targets without information get a unit placeholder, then NaN
         d = np.repeat(~seen, 2, axis=1).astype(float)
         inv = _inv_sym(fim + d[:, :, None] * np.eye(2 * K))
-        out = np.sqrt(np.maximum(crb_trace(_diag_blocks(inv, K)), 0.0))
+        return crb_trace(_diag_blocks(inv, K))
+
+    def root(tr, seen):
+        out = np.sqrt(np.maximum(tr, 0.0))
         return np.where(seen & np.isfinite(out), out, np.nan)
 
-    return traces(fims[0], vis[:, 0]), traces(fims[1], vis[:, 1]), traces(sum(fims), anyv)
+    seen = (vis[:, 0], vis[:, 1], anyv)
+    rel = [traces(fim, v) for fim, v in zip((fims[0], fims[1], sum(fims)), seen)]
+    ego_tr = crb_trace(ego_pose_covariance(tx, radar, pose)) if with_pose else None
+    absolute = [root(tr if ego_tr is None else tr + ego_tr, v) for tr, v in zip(rel, seen)]
+    return LocationBounds(*absolute, *(root(tr, v) for tr, v in zip(rel, seen)))
+
+
+def system_location_crbs(
+    targets_xy, radar_xy, coops_xy, broadside_rad, amplitude, codes, visible,
+    *,
+    bandwidth_hz: float,
+    num_antennas: int,
+    noise_var,
+    pose=None,
+    relative: bool = False,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Location CRB traces of every target: mono-static, first bi-static system, all systems.
+
+    :func:`system_location_bounds` (same parameters), one frame of reference.
+
+    Parameters
+    ----------
+    relative : bool
+        The ego-frame bounds (``err_rel_m``'s) instead of the world-frame ones (``err_m``'s);
+        the same without ``pose``.
+
+    Returns
+    -------
+    mono, bi, joint : ndarray, shape (F, K)
+        ``sqrt(trace)`` of each target's 2x2 location CRB, metres; NaN where the system(s)
+        do not see the target (or the geometry is singular).
+    """
+    res = system_location_bounds(targets_xy, radar_xy, coops_xy, broadside_rad, amplitude, codes, visible,
+                                 bandwidth_hz=bandwidth_hz, num_antennas=num_antennas, noise_var=noise_var,
+                                 pose=pose)
+    return (res.rel_mono, res.rel_bi, res.rel_joint) if relative else (res.mono, res.bi, res.joint)
