@@ -207,13 +207,14 @@ def start_frames(batch: FrameBatch, *, scenario: Scenario, options: LocalizerOpt
             for i in range(0, idx.size, step):
                 f = idx[i : i + step]
                 tasks.append(("est", name, f, None, (y_all[f, col], codes[f, col])))
-    if options.cooperative == "direct" and not cfar:
-        # The joint estimator sees every target any system sees, from all the frame's observations.
-        has_coop = (batch.coop_id != "") & batch.visible_bi.any(1)  # where coop is reported
-        k_union = np.where(has_coop, coop_truth(batch).sum(1), 0)
+    if options.cooperative == "direct":
+        # The joint estimator sees every target any system sees, from all the frame's observations;
+        # with cfar it searches every frame with a cooperator, as the bi-static system does.
+        has_coop = (batch.coop_id != "") & (True if cfar else batch.visible_bi.any(1))  # where coop is reported
+        k_union = np.where(has_coop, options.max_targets if cfar else coop_truth(batch).sum(1), 0)
         # The localizer knows only the reported geometry (harness.scene.pose).
         for (k, s_f), idx in _groups(k_union, batch.num_coops):
-            if k == 0:
+            if k == 0 or s_f == 0:
                 continue
             step = block_frames((1 + s_f) * int(k))
             for i in range(0, idx.size, step):
@@ -229,6 +230,11 @@ def start_frames(batch: FrameBatch, *, scenario: Scenario, options: LocalizerOpt
         fixed.update(detection="cfar", pfa=options.pfa, max_targets=options.max_targets)
     # the joint fit trusts each bi-static delay as far as the reported geometry and clock allow
     fixed_direct = dict(bandwidth_hz=bw, grid=options.grid, pose=PoseUncertainty.from_config(scenario.pose))
+    if cfar:  # K of a direct task is then the cap
+        # Searched out to the farthest echo: where a cooperator sees a folded echo, the systems
+        # together place it beyond max_range_m (dropped from the sets) instead of as a ghost.
+        fixed_direct.update(detection="cfar", pfa=options.pfa, max_targets=options.max_targets,
+                            search_range_m=scenario.radar.max_echo_range_m)
     with profile("localization"):
         if executor is None:
             results = [estimate_task(fixed, (*arrays, k))[0] if kind == "est"
@@ -467,22 +473,39 @@ def _finish_detected(job: _Job, *, scenario: Scenario, options: LocalizerOptions
     M = options.max_targets
     arrays = {name: [np.full((F, M), np.nan), np.full((F, M), np.nan), np.zeros((F, M), complex), np.ones(F),
                      np.zeros(F, dtype=np.int64)] for name in ("mono", "bi")}
+    direct_xy = np.full((F, M, 2), np.nan)
     with profile("localization"):
         for name, idx, _, e in _task_results(job, profile):
+            if name == "coop":
+                # NaN beyond each frame's count; what lies beyond max_range_m is not asked for
+                far = ~(e.range_m <= scenario.radar.max_range_m)
+                direct_xy[idx] = np.where(far[..., None], np.nan, e.xy_m)
+                continue
             d, th, a, nv, cnt = arrays[name]
             d[idx], th[idx], a[idx], nv[idx], cnt[idx] = e.delay_s, e.doa_rad, e.amplitude, e.noise_var, e.count
+        # Estimates are read in each system's delay window (harness.scene.folding): no wrap to 0 m.
+        radar = scenario.radar
+        period = radar.code_length / radar.bandwidth_hz
+        # The localizer knows only the reported geometry (harness.scene.pose).
+        ego_rep, head_rep = batch.reported_ego_xy_m, batch.reported_ego_heading_rad
+        coop_seen = np.where(np.isfinite(batch.reported_coop_xy_m), batch.reported_coop_xy_m, ego_rep)
+        d_mono, d_bi, th_bi = arrays["mono"][0], arrays["bi"][0], arrays["bi"][1]
+        d_mono[:] = fold_delay(d_mono, window_start_mono_s(radar.min_range_m, bw), period)
+        b_rel = world_to_radar(coop_seen[:, None], ego_rep, head_rep)[:, 0]
+        d_bi[:] = fold_delay(d_bi, window_start_bi_s(np.nan_to_num(th_bi), b_rel, min_range_m=radar.min_range_m,
+                                                     bandwidth_hz=bw), period)
         est = {name: Estimates(d, th, a, nv, count=cnt) for name, (d, th, a, nv, cnt) in arrays.items()}
         has_coop = batch.coop_id != ""
-        coop_xy = np.where(np.isfinite(batch.coop_xy_m), batch.coop_xy_m, batch.ego_xy_m)
         loc = combine_detected(
-            est["mono"], est["bi"], radar_xy=batch.ego_xy_m, coop_xy=coop_xy, broadside_rad=batch.ego_heading_rad,
+            est["mono"], est["bi"], radar_xy=ego_rep, coop_xy=coop_seen, broadside_rad=head_rep,
             code_mono=codes[:, 0], code_bi=codes[:, 1], bandwidth_hz=bw, num_antennas=N,
-            association=options.association, fusion=options.fusion,
+            association=options.association, fusion=options.fusion, pose=PoseUncertainty.from_config(scenario.pose),
         )
+        coop_est = direct_xy if options.cooperative == "direct" else loc.coop_xy
     c = scenario.metrics.gospa_c_m
     outputs = [("mono", np.arange(F), batch.visible_mono, loc.mono_xy),
                ("bi", np.flatnonzero(has_coop), batch.visible_bi, loc.bi_xy),
-               ("coop", np.flatnonzero(has_coop), batch.visible_mono | batch.visible_bi, loc.coop_xy)]
+               ("coop", np.flatnonzero(has_coop), coop_truth(batch), coop_est)]
     pieces, sets = [], []
     for method, idx, vis_all, est_all in outputs:
         if idx.size == 0:

@@ -235,3 +235,66 @@ def test_pose_aware_fit_reaches_the_hybrid_bound():
     assert np.all(aware < 1.3 * bound), aware / bound
     assert np.all(aware < mono), (aware, mono)  # cooperation still pays
     assert np.all(ignorant > 3 * aware), (ignorant, aware)
+
+
+@pytest.mark.parametrize("noise_scale", [1.0, 10.0])
+def test_cfar_noise_only_frames_rarely_detect(noise_scale):
+    # The stopping rule's threshold (search_threshold: EC heuristic of the sum of the systems'
+    # chi-square fields under their average metric) is conservative for S >= 1: measured
+    # 94 of 20,000 frames at pfa 1e-2 (0.47x, S = 1, one window; README). Asserted: at most
+    # the 97.5 % binomial point of pfa, and more than pfa / 5 (a threshold far too high
+    # would cost detection probability), on 3,000 frames. The statistic is homogeneous of
+    # degree 0 in the data: scaling the noise changes no count.
+    from scipy.stats import binom
+
+    rng = np.random.default_rng(11)
+    F, pfa = 3000, 1e-2
+    codes = random_code(rng, L, size=(2, F))
+    ys = [noise_scale * (rng.standard_normal((F, N, L)) + 1j * rng.standard_normal((F, N, L))) for _ in range(2)]
+    est = direct_estimate(ys, list(codes), bandwidth_hz=BW, radar_xy=np.zeros(2), coop_xy=np.array([[25.0, 30.0]]),
+                          detection="cfar", pfa=pfa, max_targets=4)
+    n = int((est.count > 0).sum())
+    assert pfa * F / 5 < n <= binom.ppf(0.975, F, pfa), n
+    assert np.all(np.isnan(est.xy_m[est.count == 0]))
+
+
+def test_cfar_at_the_paper_setup_finds_every_target_and_little_else():
+    from harness.metrics import gospa
+    from harness.paper import PaperSetup, paper_codes, simulate_trials
+
+    setup = PaperSetup()
+    F = 300
+    tr = simulate_trials(setup, 20.0, F, np.random.default_rng(20), paper_codes(0))
+    kw = dict(bandwidth_hz=BW, radar_xy=setup.radar_xy, coop_xy=np.array([setup.coop_xy]))
+    ys, cs = [tr.y_mono, tr.y_bi], [tr.code_mono, tr.code_bi]
+    known = direct_estimate(ys, cs, num_targets=4, **kw)
+    cfar = direct_estimate(ys, cs, detection="cfar", max_targets=8, **kw)
+    truth = np.broadcast_to(setup.targets, (F, 4, 2))
+    g = gospa(cfar.xy_m, truth, c=2.0)
+    assert np.all((g.index >= 0).mean(0) >= 0.99)
+    # pfa 1e-3 per frame: 0.3 false detections expected in 300 frames; P(>= 4) < 4e-4
+    assert g.false.sum() <= 3
+    mse_cfar = np.nanmean(np.where(g.index >= 0, g.dist_m**2, np.nan), axis=0)
+    mse_known = match_to_truth(known.xy_m, truth)[1].mean(0)
+    assert np.all(mse_cfar <= 1.2 * mse_known), mse_cfar / mse_known
+
+
+def test_a_folded_echo_is_placed_at_its_true_range_where_a_cooperator_sees_it():
+    # A target at 1.4 unambiguous ranges folds to 0.4 R in both systems, each its own way; the
+    # cooperator to the side makes the two folds' bi-static paths differ by far more than a
+    # cell, so together they place it at 70 m. The radar alone cannot tell: it reports the
+    # folded range, as a single radar would.
+    rng = np.random.default_rng(4)
+    F = 100
+    radar = np.zeros(2)
+    r_unamb = 299792458.0 / (2 * BW / L)
+    ang = np.radians(10.0)
+    targets = 1.4 * r_unamb * np.array([[np.cos(ang), np.sin(ang)]])
+    coops = [(10.0, -30.0)]
+    ys, codes, tx, _ = _simulate(rng, targets, radar, coops, np.array([[1.0], [1.0]]), 10 ** (-15 / 10), F)
+    both = direct_estimate(ys, codes, bandwidth_hz=BW, radar_xy=radar, coop_xy=np.asarray(coops), detection="cfar",
+                           max_targets=3, search_range_m=150.0)
+    alone = direct_estimate(ys[:1], codes[:1], bandwidth_hz=BW, radar_xy=radar, coop_xy=np.zeros((0, 2)),
+                            detection="cfar", max_targets=3, search_range_m=150.0)
+    assert np.mean(np.abs(both.range_m[:, 0] - 1.4 * r_unamb) < 1.0) >= 0.95
+    assert np.mean(np.abs(alone.range_m[:, 0] - 0.4 * r_unamb) < 1.0) >= 0.95

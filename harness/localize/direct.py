@@ -48,18 +48,22 @@ from __future__ import annotations
 import os
 import time
 from dataclasses import dataclass
+from typing import Literal
 
 import numpy as np
 import scipy.fft
 
-from harness.localize.estimate import DEFAULT_GRID, GRID_CELLS, _Model, _peak_offsets, _power, block_frames
+from harness.localize import detect
+from harness.localize.detect import DEFAULT_PFA
+from harness.localize.estimate import (DEFAULT_GRID, DEFAULT_MAX_TARGETS, GRID_CELLS, _Model, _peak_offsets, _power,
+                                       block_frames)
 from harness.localize.parallel import peak_rss_mb
 from harness.localize.geometry import radar_to_world, world_to_radar
 from harness.radar.signal import cis_powers, weighted_grams
 from harness.radar.waveform import SPEED_OF_LIGHT_M_S, code_spectrum
 from harness.scene.pose import PoseUncertainty, bistatic_delay_var_s2
 
-__all__ = ["DirectEstimates", "direct_estimate", "direct_task"]
+__all__ = ["DirectEstimates", "direct_estimate", "direct_task", "search_threshold"]
 
 #: cos(theta) is kept above this in the bi-static delay's derivative in u, which grows as
 #: 1 / cos(theta) at endfire (u = +-1).
@@ -83,8 +87,11 @@ class DirectEstimates:
         Range from the receive array and DOA in the radar frame.
     amplitude : ndarray of complex, shape (F, S + 1, K)
         Least-squares amplitude per system (0: mono-static, s >= 1: cooperator s).
-    noise_var : ndarray, shape (F,)
-        Residual power per sample over all systems after removing the K targets.
+    noise_var : ndarray, shape (F, S + 1)
+        Each system's residual power per degree of freedom after removing the targets.
+    count : ndarray of int, shape (F,), or None
+        Detections per frame (``detection="cfar"``); entries beyond a frame's count are NaN
+        (locations) and 0 (amplitudes).
     """
 
     xy_m: np.ndarray
@@ -92,6 +99,7 @@ class DirectEstimates:
     doa_rad: np.ndarray
     amplitude: np.ndarray
     noise_var: np.ndarray
+    count: np.ndarray | None = None
 
 
 def _delays(r, u, q, df, off=None):
@@ -300,21 +308,22 @@ def _to_params(i_r, i_theta, m_r: int, m_theta: int, dr_m: float):
     return np.mod(i_r, m_r) * dr_m, -2.0 * f
 
 
-def _bi_cell_maps(q, df, grid, dr_m):
+def _bi_cell_maps(q, df, grid, dr_m, folds: int = 1):
     """Where each polar cell falls on each bi-static system's delay grid, for a block of frames.
 
     The bi-static delay of a cell depends on the geometry only, so it is computed once per
-    block and reused for every detection. Returns per bi-static system the flat indices of
-    the two delay cells around it (F, M_theta M_tau) (into the block's grids (F, M_theta,
+    block and reused for every detection. The polar grid has ``folds * M_tau`` range cells
+    (``folds`` mono-static delay windows). Returns per bi-static system the flat indices of
+    the two delay cells around it (F, M_theta folds M_tau) (into each frame's grid (M_theta,
     M_tau), flattened) and the weight of the upper one, float32.
     """
     m_tau, m_theta = grid
     F, S = q.shape[:2]
     _, u_cells = _to_params(np.zeros(m_theta), np.arange(m_theta), m_tau, m_theta, dr_m)
-    rr = np.broadcast_to(np.arange(m_tau) * dr_m, (m_theta, m_tau)).ravel()
-    uu = np.broadcast_to(u_cells[:, None], (m_theta, m_tau)).ravel()
-    row = (np.arange(m_theta)[:, None] * m_tau).repeat(m_tau, 1).ravel().astype(np.int32)
-    frame = (np.arange(F, dtype=np.int32) * rr.size)[:, None]
+    m_r = folds * m_tau
+    rr = np.broadcast_to(np.arange(m_r) * dr_m, (m_theta, m_r)).ravel()
+    uu = np.broadcast_to(u_cells[:, None], (m_theta, m_r)).ravel()
+    row = (np.arange(m_theta)[:, None] * m_tau).repeat(m_r, 1).ravel().astype(np.int32)
     px, py = (rr * np.sqrt(1.0 - uu**2)).astype(np.float32), (rr * uu).astype(np.float32)
     rr = rr.astype(np.float32)
     maps = [(np.empty((F, rr.size), np.int32), np.empty((F, rr.size), np.int32), np.empty((F, rr.size), np.float32))
@@ -331,7 +340,7 @@ def _bi_cell_maps(q, df, grid, dr_m):
             lo = np.floor(pos)
             np.subtract(pos, lo, out=maps[s][2][sl])
             lo_i = lo.astype(np.int32) % m_tau
-            flat = lo_i + (frame[sl] + row)  # into the block's (F, M_theta M_tau) grid, flattened
+            flat = lo_i + row  # into the frame's (M_theta M_tau) grid, flattened
             maps[s][0][sl] = flat
             maps[s][1][sl] = flat + np.where(lo_i == m_tau - 1, 1 - m_tau, 1)
     return maps
@@ -367,24 +376,29 @@ def _max_along_delay(pw, m_tau, windows):
     return out.reshape(pw.shape)
 
 
-def _statistic_peaks(zs, scales, maps, grid, windows=None):
+def _statistic_peaks(zs, scales, maps, grid, windows=None, folds: int = 1):
     """Peak of the combined statistic T(r, u) per frame, with sub-cell offsets.
 
     ``zs`` de-spread residuals per system (F, N, L_s); ``scales`` (F, S + 1) the weight of
     each system's matched-filter power (1 / (sigma_s^2 ||h_s||^2)); ``maps`` the bi-static
     systems' cell maps (:func:`_bi_cell_maps`); ``grid`` (M_tau, M_theta) of every system.
-    The range cells are the mono-static delay cells. ``windows`` (F, S): where the pose
+    The range cells are the mono-static delay cells, ``folds`` delay windows of them (an echo
+    from beyond the first window folds into it in every system, each its own way: the
+    systems together can tell where it is). ``windows`` (F, S): where the pose
     leaves a bi-static delay uncertain by more than a cell, its power is maximised over
-    that many cells either side (the likelihood ratio maximised over the unknown offset). Returns the peak's range and angle
-    cells (float, offsets included), (F,) each.
+    that many cells either side (the likelihood ratio maximised over the unknown offset).
+    Returns the peak of each fold (its range and angle cells, offsets included), (F, folds)
+    each: the grid's interpolation errors are larger than what tells a folded echo's aliases
+    apart, so the caller compares them exactly (:func:`_pick_fold`).
     """
     F = zs[0].shape[0]
     m_tau, m_theta = grid
-    chunk = max(1, GRID_CELLS // (m_tau * m_theta))
+    m_r = folds * m_tau
+    chunk = max(1, GRID_CELLS // (m_r * m_theta))
     # range cell j is mono-static delay cell nu = j / M: FFT bin (M - j) mod M (CONVENTIONS.md)
-    mono_cells = (np.arange(m_theta)[:, None] * m_tau + (m_tau - np.arange(m_tau)) % m_tau).ravel()
-    out_r = np.empty(F)
-    out_t = np.empty(F)
+    mono_cells = (np.arange(m_theta)[:, None] * m_tau + (m_tau - np.arange(m_r)) % m_tau).ravel()
+    out_r = np.empty((F, folds))
+    out_t = np.empty((F, folds))
     scales = scales.astype(np.float32)
     for s0 in range(0, F, chunk):
         sl = slice(s0, min(F, s0 + chunk))
@@ -401,17 +415,76 @@ def _statistic_peaks(zs, scales, maps, grid, windows=None):
                 total = pw[:, mono_cells]
                 continue
             lo, hi, w = (x[sl] for x in maps[s - 1])
-            off = s0 * pw.shape[1]
             flat_pw = pw.ravel()
-            p_lo = np.take(flat_pw, lo - off)
-            total += p_lo + w * (np.take(flat_pw, hi - off) - p_lo)
-        flat = np.argmax(total, axis=1)
-        it, ir = np.divmod(flat, m_tau)
-        nb = np.stack([flat, ((it - 1) % m_theta) * m_tau + ir, ((it + 1) % m_theta) * m_tau + ir,
-                       it * m_tau + np.maximum(ir - 1, 0), it * m_tau + np.minimum(ir + 1, m_tau - 1)], axis=1)
-        d_t, d_r = _peak_offsets(np.sqrt(np.take_along_axis(total, nb, axis=1).astype(float)))
-        out_r[sl], out_t[sl] = ir + d_r, it + d_t
+            frame = (np.arange(n, dtype=np.int32) * np.int32(pw.shape[1]))[:, None]  # maps are per frame
+            p_lo = np.take(flat_pw, lo + frame)
+            total += p_lo + w * (np.take(flat_pw, hi + frame) - p_lo)
+        by_fold = total.reshape(n, m_theta, folds, m_tau)
+        for j in range(folds):
+            it, ir = np.divmod(np.argmax(by_fold[:, :, j].reshape(n, -1), axis=1), m_tau)
+            ir = ir + j * m_tau
+            flat = it * m_r + ir
+            nb = np.stack([flat, ((it - 1) % m_theta) * m_r + ir, ((it + 1) % m_theta) * m_r + ir,
+                           it * m_r + np.maximum(ir - 1, 0), it * m_r + np.minimum(ir + 1, m_r - 1)], axis=1)
+            d_t, d_r = _peak_offsets(np.sqrt(np.take_along_axis(total, nb, axis=1).astype(float)))
+            out_r[sl, j], out_t[sl, j] = ir + d_r, it + d_t
     return out_r, out_t
+
+
+def search_lkc(spectra, q, df, *, num_antennas: int, folds: int = 1, cells: tuple[int, int] = (64, 32)) -> np.ndarray:
+    """Lipschitz-Killing curvatures of the combined statistic's search, per frame, (F, 3).
+
+    The search runs over r in ``folds`` mono-static delay windows and u = sin(theta) in [-1, 1). Each
+    system's normalised matched filter is a unit-variance field whose gradient covariance in
+    (nu_s, u) is ``diag((2 pi sigma_l)^2, (pi sigma_p)^2)`` (:func:`detect.torus_lkc`); in
+    (r, u) it is that carried by ``J_s = d(nu_s, u) / d(r, u)``. The combined statistic is a
+    chi-square field of 2 (S + 1) degrees of freedom whose components have different metrics;
+    its EC densities are taken for the average metric (an approximation, checked against
+    noise-only searches in tests/test_direct.py). ``L_2 = integral of sqrt(det Lambda)`` by
+    the midpoint rule on ``cells`` (r, u) points; the mono-static window is periodic in r and
+    u is periodic, so the boundary terms are dropped as on the single-system torus.
+    """
+    F = q.shape[0]
+    c = SPEED_OF_LIGHT_M_S
+    r_max = folds * c / (2.0 * df[0])
+    q_r, q_u = cells[0] * folds, cells[1]
+    rr = (np.arange(q_r) + 0.5) / q_r * r_max
+    uu = (np.arange(q_u) + 0.5) / q_u * 2.0 - 1.0
+    rg = np.broadcast_to(np.repeat(rr, q_u), (F, q_r * q_u))
+    ug = np.broadcast_to(np.tile(uu, q_r), (F, q_r * q_u))
+    _, d_r, d_u = _delays(rg, ug, q, df)  # (F, S + 1, Q)
+    sigma_p = np.sqrt((num_antennas**2 - 1) / 12.0)
+    lam = np.zeros((F, 2, 2, rg.shape[1]))
+    for s, sp in enumerate(spectra):
+        w = np.abs(np.atleast_2d(sp)) ** 2
+        l = np.arange(w.shape[1], dtype=float)
+        mean = w @ l / w.sum(1)
+        a2 = ((2 * np.pi) ** 2 * np.maximum(w @ l**2 / w.sum(1) - mean**2, 0.0))[:, None]  # (F or 1, 1)
+        lam[:, 0, 0] += a2 * d_r[:, s] ** 2
+        lam[:, 0, 1] += a2 * d_r[:, s] * d_u[:, s]
+        lam[:, 1, 1] += a2 * d_u[:, s] ** 2 + (np.pi * sigma_p) ** 2
+    lam /= len(spectra)
+    det = lam[:, 0, 0] * lam[:, 1, 1] - lam[:, 0, 1] ** 2
+    out = np.zeros((F, 3))
+    out[:, 2] = np.sqrt(np.maximum(det, 0.0)).mean(1) * r_max * 2.0
+    return out
+
+
+def search_threshold(pfa, spectra, q, df, *, num_antennas: int, grid: tuple[int, int], folds: int = 1) -> np.ndarray:
+    """Threshold of the combined statistic for :func:`direct_estimate`'s CFAR rule, per frame (F,).
+
+    ``spectra`` the S + 1 systems' code spectra ((F or 1, L_s) each), ``q`` (F, S, 2) the
+    transmitters in the radar frame, ``df`` (S + 1,). The statistic is a sum of S + 1
+    chi-square fields of 2 degrees of freedom, each normalised by its own noise estimate
+    (modelled as one estimate from all systems' samples); the grid loss is that of the
+    interpolated mono-static grid (:func:`detect.lattice_loss`), the search's range cells.
+    """
+    lkc = search_lkc(spectra, q, df, num_antennas=num_antennas, folds=folds)
+    w0 = np.abs(np.atleast_2d(spectra[0])) ** 2
+    loss = detect.lattice_loss(w0, num_antennas, grid, interpolated=True)
+    noise_dof = sum(num_antennas * np.atleast_2d(sp).shape[1] for sp in spectra)
+    eta = detect.threshold(pfa, lkc=lkc, dof=2 * len(spectra), noise_dof=noise_dof, loss=loss)
+    return np.broadcast_to(eta, (q.shape[0],))
 
 
 def direct_estimate(
@@ -422,10 +495,14 @@ def direct_estimate(
     radar_xy,
     coop_xy,
     broadside_rad=0.0,
-    num_targets: int,
+    num_targets: int | None = None,
+    detection: Literal["known", "cfar"] = "known",
+    pfa: float = DEFAULT_PFA,
+    max_targets: int = DEFAULT_MAX_TARGETS,
     noise_var=None,
     grid: tuple[int, int] | None = None,
     pose: PoseUncertainty | None = None,
+    search_range_m: float | None = None,
     max_joint_iterations: int = 20,
     max_iterations: int = 30,
 ) -> DirectEstimates:
@@ -445,8 +522,18 @@ def direct_estimate(
         Cooperators' transmitters, metres (S = 0: the mono-static system alone).
     broadside_rad : array_like, shape (F,) or scalar
         Array broadside, radians counter-clockwise from +x.
-    num_targets : int
-        K, the number of targets to extract.
+    num_targets : int, optional
+        K, the number of targets to extract (``detection="known"``; ignored by ``"cfar"``).
+    detection : {"known", "cfar"}
+        ``"known"``: extract exactly ``num_targets``. ``"cfar"``: each frame stops at the
+        first candidate whose combined statistic (each system's matched-filter power at the
+        location over its residual noise power, summed) is not above the threshold at which
+        a frame of noise alone gives a detection with probability ``pfa``
+        (:func:`search_threshold`), after at most ``max_targets``.
+    pfa : float
+        Per-frame false-alarm probability of ``"cfar"``, in (0, 0.1].
+    max_targets : int
+        Cap on the detections per frame of ``"cfar"`` (>= 1).
     noise_var : array_like, shape (F, S + 1) or (S + 1,), optional
         A first guess of each system's noise variance, which weighs the systems during
         detection (e.g. the single-system estimators' residual power). Default: equal.
@@ -464,12 +551,20 @@ def direct_estimate(
         locations (a hybrid maximum-a-posteriori fit): a system is trusted as far as its
         geometry is known. The mono-static system is pose-free in the radar frame. Default
         (or all zero): the geometry is exact.
+    search_range_m : float, optional
+        Ranges searched: ``[0, n R)``, ``R = c / (2 df_0)`` the mono-static unambiguous range
+        and ``n = ceil(search_range_m / R - 0.01)``. Echoes from beyond ``R`` fold into every
+        system's delay window, each its own way (the bi-static path grows differently), so
+        where a cooperator sees the target the systems together place it at its true range;
+        one system alone cannot tell the folds apart. Default ``R`` (one window).
     max_joint_iterations, max_iterations : int
         Levenberg-Marquardt step caps of the re-fits after each detection and of the last.
 
     Returns
     -------
     DirectEstimates
+        With ``"cfar"``, K = ``max_targets`` and ``count`` says how many are detections
+        (NaN locations and zero amplitudes beyond).
     """
     ys = [np.asarray(y) for y in ys]
     if not ys or any(y.ndim != 3 for y in ys):
@@ -494,11 +589,21 @@ def direct_estimate(
                          f"got {coop.shape}")
     coop = np.broadcast_to(coop, (F, n_sys - 1, 2))
     broadside = np.broadcast_to(np.asarray(broadside_rad, dtype=float), (F,))
-    if int(num_targets) != num_targets or num_targets < 0:
-        raise ValueError(f"num_targets must be a non-negative integer, got {num_targets}")
+    if detection not in ("known", "cfar"):
+        raise ValueError(f"detection must be 'known' or 'cfar', got {detection!r}")
+    cfar = detection == "cfar"
+    if cfar:
+        if int(max_targets) != max_targets or max_targets < 1:
+            raise ValueError(f"max_targets must be a positive integer, got {max_targets}")
+        if not 0 < pfa <= 0.1:
+            raise ValueError(f"pfa must be in (0, 0.1], got {pfa}")
+        K = int(max_targets)
+    else:
+        if num_targets is None or int(num_targets) != num_targets or num_targets < 0:
+            raise ValueError(f"num_targets must be a non-negative integer, got {num_targets}")
+        K = int(num_targets)
     if pose is not None and not isinstance(pose, PoseUncertainty):
         raise TypeError(f"pose must be a PoseUncertainty or None, got {type(pose).__name__}")
-    K = int(num_targets)
     m_tau, m_theta = DEFAULT_GRID["nomp"] if grid is None else (int(grid[0]), int(grid[1]))
     if m_tau < max(y.shape[2] for y in ys) or m_theta < N:
         raise ValueError(f"grid (M_tau, M_theta) must be at least (L, N), got {(m_tau, m_theta)}")
@@ -507,17 +612,31 @@ def direct_estimate(
         raise ValueError(f"noise_var must be finite and positive, got {noise_var}")
     df = np.array([bandwidth_hz / y.shape[2] for y in ys])
     q = world_to_radar(coop, radar_xy, broadside) if n_sys > 1 else np.zeros((F, 0, 2))
+    r_unamb = SPEED_OF_LIGHT_M_S / (2.0 * df[0])
+    if search_range_m is not None and not (np.isfinite(search_range_m) and search_range_m > 0):
+        raise ValueError(f"search_range_m must be finite and positive, got {search_range_m}")
+    # whole windows; one that would only add the last 1 % of R is left out (R = 49.97 m at
+    # the paper's L and bandwidth: a search to 150 m is three windows, not four)
+    folds = 1 if search_range_m is None else max(1, int(np.ceil(search_range_m / r_unamb - 0.01)))
 
+    # One window's threshold for any number of folds: the folds share the mono-static field and
+    # a far fold must beat the nearest (_pick_fold), so the search's noise peaks are those of
+    # one window (measured, S = 1, pfa 1e-2, 6,000 noise frames: 30 detections with one
+    # window's threshold over three folds, 9 with three windows'; 94 / 20,000 with one fold).
+    eta = (search_threshold(pfa, spectra, q, df, num_antennas=N, grid=(m_tau, m_theta)) if cfar
+           else np.full(F, np.nan))
     r = np.zeros((F, K))
     u = np.zeros((F, K))
     amp = np.zeros((F, n_sys, K), dtype=complex)
     nv_out = np.zeros((F, n_sys))
+    count = np.zeros(F, dtype=np.int64)
     blk = block_frames(max(K, 1) * n_sys)
     for i in range(0, F, blk):
         sl = slice(i, i + blk)
         args = ([y[sl].astype(complex, copy=False) for y in ys], [sp if len(sp) == 1 else sp[sl] for sp in spectra],
-                q[sl], df, K, (m_tau, m_theta))
-        r[sl], u[sl], amp[sl], nv_out[sl] = _block(*args, 1.0 / nv[sl], max_joint_iterations, max_iterations, pose)
+                q[sl], df, K, (m_tau, m_theta), folds)
+        r[sl], u[sl], amp[sl], nv_out[sl], count[sl] = _block(*args, 1.0 / nv[sl], max_joint_iterations,
+                                                              max_iterations, pose, eta[sl] if cfar else None)
         # Detection weighs the systems by the first guess; where the residuals show the noise
         # levels differ by more than 30x from it (e.g. no guess, one system 40 dB noisier:
         # its noise swamps the combined statistic), detect again under the estimated weights.
@@ -528,15 +647,55 @@ def direct_estimate(
             sub = ([y[redo] for y in args[0]], [sp if len(sp) == 1 else sp[redo] for sp in args[1]], args[2][redo],
                    *args[3:])
             fr = np.arange(F)[sl][redo]
-            r[fr], u[fr], amp[fr], nv_out[fr] = _block(*sub, 1.0 / nv_out[fr], max_joint_iterations, max_iterations,
-                                                        pose)
+            r[fr], u[fr], amp[fr], nv_out[fr], count[fr] = _block(*sub, 1.0 / nv_out[fr], max_joint_iterations,
+                                                                  max_iterations, pose, eta[fr] if cfar else None)
     order = np.argsort(-np.sqrt((np.abs(amp) ** 2 / nv_out[:, :, None]).sum(1)), axis=1, kind="stable")
     r = np.take_along_axis(r, order, axis=1)
     u = np.take_along_axis(u, order, axis=1)
     amp = np.take_along_axis(amp, order[:, None], axis=2)
     local = np.stack([r * np.sqrt(1 - u**2), r * u], axis=-1)
     return DirectEstimates(xy_m=radar_to_world(local, radar_xy, broadside), range_m=r, doa_rad=np.arcsin(u),
-                           amplitude=amp, noise_var=nv_out)
+                           amplitude=amp, noise_var=nv_out, count=count if cfar else None)
+
+
+#: A candidate in a farther fold must explain the data better than its alias in the nearest
+#: fold by the matched-filter power that noise exceeds at one location with this
+#: probability (:func:`_pick_fold`).
+_FOLD_PFA = 1e-3
+#: Levenberg-Marquardt steps on each of the two fold hypotheses before they are compared.
+_FOLD_ITERATIONS = 5
+
+
+def _candidate_stats(joint, res_z, noise, r, u):
+    """Combined statistic (F, C) and matched filters (F, S + 1, C) at candidates (r, u) (F, C)."""
+    nu, _, _ = _delays(r, u, joint.q, joint.df)
+    g = np.empty((r.shape[0], len(joint.models), r.shape[1]), dtype=complex)
+    stats = np.zeros(r.shape)
+    for s, m in enumerate(joint.models):
+        a, b = m.phases(nu[:, s], u)
+        g[:, s] = np.einsum("fjp,fpl,fjl->fj", a, res_z[s], b, optimize=True)
+        stats += np.abs(g[:, s]) ** 2 / (np.asarray(m.norm).reshape(-1, 1) * noise[:, s, None])
+    return stats, g
+
+
+def _pick_fold(gain, n_sys: int):
+    """Whether a candidate in a farther fold goes to its alias in the nearest fold instead, (F,) bool.
+
+    ``gain`` (F,): how much better the far candidate explains the data than its alias
+    (``r mod R``, same u), each fitted alone, in units of the statistic (chi2 / 2).
+
+    Every system's delay is periodic, so a target at ``r`` explains the mono-static data as
+    well at ``r mod R + j R`` for every fold j; the bi-static paths of the folds differ, by
+    about ``R (1 + cos alpha)`` (alpha between the look direction and the cooperator's path
+    to the target), a whole bi-static period when the cooperator is near the radar. A farther
+    fold is kept only where it beats its alias in the nearest fold by more than the
+    ``_FOLD_PFA`` point of a chi-square of 2 (S + 1) dof (in units of chi2 / 2): an echo that
+    one system alone sees, or whose folds the geometry cannot tell apart, stays where a
+    single radar would put it, and a nearer target is the likelier (radar equation).
+    """
+    from scipy.special import gammainccinv
+
+    return gain <= gammainccinv(n_sys, _FOLD_PFA)
 
 
 def _residual_powers(joint, ys, r, u, amp, off):
@@ -549,10 +708,14 @@ def _residual_powers(joint, ys, r, u, amp, off):
     return np.stack(out, axis=1)
 
 
-def _block(ys, spectra, q, df, K, grid, weights, max_joint_iterations, max_iterations, pose=None):
+def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, max_iterations, pose=None, eta=None):
     """Successive detection in the position domain and joint re-fits, one block of frames.
 
-    Returns r, u (F, K), amplitudes (F, S + 1, K) and each system's noise estimate (F, S + 1).
+    With ``eta`` (F,), the CFAR threshold of the combined statistic (:func:`search_threshold`),
+    each frame stops at the first candidate whose statistic is not above it, after at most K
+    detections; without, every frame extracts K. Returns r, u (F, K) (NaN beyond a frame's
+    count), amplitudes (F, S + 1, K) (0 beyond), each system's noise estimate (F, S + 1) and
+    the counts (F,).
     """
     F, N = ys[0].shape[:2]
     m_tau, m_theta = grid
@@ -561,75 +724,152 @@ def _block(ys, spectra, q, df, K, grid, weights, max_joint_iterations, max_itera
     joint = _Joint(zs, [_power(y) for y in ys], models, q, df, weights, pose)
     n_sys = len(ys)
     n_obs = np.array([N * y.shape[2] for y in ys], dtype=float)
-    dof = (n_obs - 2 * K).clip(1)
     dr_m = SPEED_OF_LIGHT_M_S / (2.0 * df[0] * m_tau)
-    r = np.zeros((F, K))
-    u = np.zeros((F, K))
+    r = np.full((F, K), np.nan)
+    u = np.full((F, K), np.nan)
     amp = np.zeros((F, n_sys, K), dtype=complex)
     off = np.zeros((F, n_sys - 1, K))
+    count = np.zeros(F, dtype=np.int64)
     if K == 0:
-        return r, u, amp, np.stack([_power(y) for y in ys], axis=1) / dof
-    res = list(ys)  # residuals, not de-spread
+        return r, u, amp, np.stack([_power(y) for y in ys], axis=1) / n_obs, count
     norms = np.stack([np.broadcast_to(m.norm, (F,)) for m in models], axis=1)
-    maps = _bi_cell_maps(q, df, grid, dr_m)
+    maps = _bi_cell_maps(q, df, grid, dr_m, folds)
     windows = _offset_windows(q, df, grid, joint.pose)
+    prior_used = joint.prior_scale.copy()  # the prior's scale of each frame's last fit
+    act = np.arange(F)  # frames still detecting
+    cur = joint  # their systems
+    res = list(ys)  # their residuals, not de-spread
+
+    def last_fit(idx, n):
+        """The known-K loop's last fit (max_iterations) of frames ``idx`` that stop with n targets."""
+        if n < 2:
+            return  # the first detection was fitted alone already
+        sub = joint.take(idx)
+        sub.prior_scale = prior_used[idx]
+        r[idx, :n], u[idx, :n], amp[idx, :, :n], off[idx, :, :n], _ = sub.lm(
+            r[idx, :n], u[idx, :n], amp[idx, :, :n], off[idx, :, :n], iterations=max_iterations)
+
     for k in range(K):
-        res_z = [sp.conj()[:, None, :] * y for y, sp in zip(res, spectra)]
-        i_r, i_t = _statistic_peaks(res_z, weights / norms, maps, grid, windows)
-        r[:, k], u[:, k] = _to_params(i_r, i_t, m_tau, m_theta, dr_m)
-        r[:, k] = np.maximum(r[:, k], _MIN_RANGE_M)
-        nu, _, _ = _delays(r[:, k:k + 1], u[:, k:k + 1], q, df)
-        for s, m in enumerate(models):
-            a, b = m.phases(nu[:, s, 0], u[:, k])
-            amp[:, s, k] = m.matched(res_z[s], a, b) / m.norm
+        res_z = [m.s.conj()[:, None, :] * y for y, m in zip(res, cur.models)]
+        sub_maps = maps if act.size == F else [tuple(x[act] for x in m) for m in maps]
+        i_r, i_t = _statistic_peaks(res_z, cur.weights / norms[act], sub_maps, grid, windows[act], folds)
+        rc, uc = _to_params(i_r, i_t, folds * m_tau, m_theta, dr_m)  # (F, folds): each fold's peak
+        if folds > 1:  # and each peak's alias in the nearest fold
+            rc = np.concatenate([rc, np.mod(rc, dr_m * m_tau)], axis=1)
+            uc = np.concatenate([uc, uc], axis=1)
+        rc = np.maximum(rc, _MIN_RANGE_M)
+        # each system's matched-filter power over its noise estimate (the residual with the
+        # candidate in it: homogeneous of degree 0 in the data, harness.localize.detect)
+        noise = np.stack([np.maximum(_power(x), 1e-300) for x in res], axis=1) / (n_obs - 2 * k)
+        stats, gc = _candidate_stats(cur, res_z, noise, rc, uc)
+        if folds > 1:
+            best = np.argmax(stats[:, :folds], axis=1)
+            far = np.flatnonzero(best > 0)
+            alias = np.zeros(act.size, dtype=bool)
+            if far.size:
+                # A far fold against the nearest fold (its own peak and the far one's alias), each
+                # refined alone first: at their grid positions they differ by more than the
+                # margin for strong echoes.
+                sel = lambda x: np.take_along_axis(x[far], best[far, None], 1)[:, 0]  # noqa: E731
+                pair_r = np.stack([sel(rc[:, :folds]), sel(rc[:, folds:]), rc[far, 0]], 1)
+                pair_u = np.stack([sel(uc[:, :folds])] * 2 + [uc[far, 0]], 1)
+                single = _Joint([z[far] for z in res_z], [_power(y[far]) for y in res],
+                                [m.take(far) for m in cur.models], cur.q[far], df, cur.weights[far], pose,
+                                cur.prior_scale[far])
+                cost = []
+                for h in range(3):
+                    _, g0 = _candidate_stats(single, single.zs, noise[far], pair_r[:, h:h + 1], pair_u[:, h:h + 1])
+                    cost.append(single.lm(pair_r[:, h:h + 1], pair_u[:, h:h + 1], g0 / norms[act][far][:, :, None],
+                                          np.zeros((far.size, n_sys - 1, 1)), iterations=_FOLD_ITERATIONS)[-1])
+                # the weighted cost of one unit of the statistic (chi2 / 2): w_0 sigma_0^2
+                unit = cur.weights[far, 0] * noise[far, 0]
+                alias[far] = _pick_fold((np.minimum(cost[1], cost[2]) - cost[0]) / unit, n_sys)
+                # the nearest fold's better hypothesis: the alias, or its own peak (column 0)
+                own = alias[far] & (cost[2] < cost[1])
+                rc[far[own], folds + best[far[own]]] = rc[far[own], 0]
+                uc[far[own], folds + best[far[own]]] = uc[far[own], 0]
+                gc[far[own], :, folds + best[far[own]]] = gc[far[own], :, 0]
+                stats[far[own], folds + best[far[own]]] = stats[far[own], 0]
+            j = (best + folds * alias)[:, None]
+        else:
+            j = np.zeros((act.size, 1), dtype=int)
+        rk, uk = np.take_along_axis(rc, j, 1)[:, 0], np.take_along_axis(uc, j, 1)[:, 0]
+        stat = np.take_along_axis(stats, j, 1)[:, 0]
+        ak = np.take_along_axis(gc, j[:, None], 2)[:, :, 0] / norms[act]
+        if eta is not None:
+            hit = stat > eta[act]
+            if not hit.all():
+                last_fit(act[~hit], k)
+                keep = np.flatnonzero(hit)
+                act = act[keep]
+                if act.size == 0:
+                    break
+                cur = cur.take(keep)
+                res, res_z = [x[keep] for x in res], [x[keep] for x in res_z]
+                rk, uk, ak = rk[keep], uk[keep], ak[keep]
+        r[act, k], u[act, k], amp[act, :, k] = rk, uk, ak
+        count[act] = k + 1
         n = k + 1
-        if joint.fits_offsets:
+        if cur.fits_offsets:
             # The prior is in units of the negative log-likelihood: the weighted cost's scale is
             # w_0 sigma_0^2, with sigma_0^2 the mono-static residual power once the new target's
             # matched-filter energy is taken out.
-            left = _power(res[0]) - np.abs(amp[:, 0, k]) ** 2 * norms[:, 0]
-            joint.prior_scale = weights[:, 0] * np.maximum(left, 1e-300) / max(n_obs[0] - 2 * n, 1.0)
+            left = _power(res[0]) - np.abs(ak[:, 0]) ** 2 * norms[act, 0]
+            cur.prior_scale = cur.weights[:, 0] * np.maximum(left, 1e-300) / max(n_obs[0] - 2 * n, 1.0)
+            prior_used[act] = cur.prior_scale
         if n == 1:
             # The bi-static terms of the statistic are interpolated between delay cells, which
             # places the peak only to ~0.1 m; the first detection is cancelled before any joint
             # fit, so a few steps on it alone (NOMP's Newton step) keep a strong target's
             # leftover from masking the next. Later ones start the joint fit, which refines them.
-            single = _Joint(res_z, [_power(y) for y in res], models, q, df, weights, pose, joint.prior_scale)
-            r[:, :1], u[:, :1], amp[:, :, :1], off[:, :, :1], _ = single.lm(
-                r[:, :1], u[:, :1], amp[:, :, :1], off[:, :, :1], iterations=_SINGLE_ITERATIONS)
+            single = _Joint(res_z, [_power(y) for y in res], cur.models, cur.q, df, cur.weights, pose,
+                            cur.prior_scale)
+            r[act, :1], u[act, :1], amp[act, :, :1], off[act, :, :1], _ = single.lm(
+                r[act, :1], u[act, :1], amp[act, :, :1], off[act, :, :1], iterations=_SINGLE_ITERATIONS)
         last = n == K
         if n > 1:
-            r[:, :n], u[:, :n], amp[:, :, :n], off[:, :, :n], _ = joint.lm(
-                r[:, :n], u[:, :n], amp[:, :, :n], off[:, :, :n],
+            r[act, :n], u[act, :n], amp[act, :, :n], off[act, :, :n], _ = cur.lm(
+                r[act, :n], u[act, :n], amp[act, :, :n], off[act, :, :n],
                 iterations=max_iterations if last else max_joint_iterations)
         if last:
             break
-        nu, _, _ = _delays(r[:, :n], u[:, :n], q, df, off[:, :, :n] if joint.fits_offsets else None)
-        for s, (m, y) in enumerate(zip(models, ys)):
-            a, b = m.phases(nu[:, s], u[:, :n])
-            res[s] = m.residual(y, amp[:, s, :n], a, b)
+        nu, _, _ = _delays(r[act, :n], u[act, :n], cur.q, df, off[act, :, :n] if cur.fits_offsets else None)
+        for s, (m, y) in enumerate(zip(cur.models, ys)):
+            a, b = m.phases(nu[:, s], u[act, :n])
+            res[s] = m.residual(y if act.size == F else y[act], amp[act, s, :n], a, b)
     # The maximum-likelihood weights are the inverse noise variances: re-estimate each
-    # system's from its residual and polish the fit under them.
-    nv = np.maximum(_residual_powers(joint, ys, r, u, amp, off) / dof, 1e-300)
-    # The fit depends on the systems' relative weights only (and, with pose offsets, on the
-    # prior's scale): frames where these moved by less than 5 % keep their fit (one receiver,
-    # equal noise: most of them).
-    rel_old = weights / weights[:, :1]
-    rel_new = nv[:, :1] / nv
-    moved = np.max(np.abs(np.log(rel_new / rel_old)), axis=1) > 0.05
-    if joint.fits_offsets:
-        # the fit used sigma_0^2 = prior_scale / w_0; the residual now says nv_0
-        moved |= np.abs(np.log(joint.prior_scale / weights[:, 0] / nv[:, 0])) > 0.05
-    moved = np.flatnonzero(moved)
-    if moved.size:
-        sub = joint.take(moved)
-        sub.weights = 1.0 / nv[moved]
-        sub.prior_scale = np.ones(moved.size)
-        r[moved], u[moved], amp[moved], off[moved], _ = sub.lm(r[moved], u[moved], amp[moved], off[moved],
-                                                               iterations=max_iterations)
-        nv[moved] = np.maximum(_residual_powers(sub, [y[moved] for y in ys], r[moved], u[moved], amp[moved],
-                                                off[moved]) / dof, 1e-300)
-    return r, u, amp, nv
+    # system's from its residual and polish the fit under them. Frames are fitted in groups
+    # of equal counts.
+    nv = np.empty((F, n_sys))
+    for n in np.unique(count):
+        idx = np.flatnonzero(count == n)
+        if n == 0:
+            nv[idx] = np.stack([_power(y[idx]) for y in ys], axis=1) / n_obs
+            continue
+        sub = joint if idx.size == F else joint.take(idx)
+        sub_ys = ys if idx.size == F else [y[idx] for y in ys]
+        dof = (n_obs - 2 * n).clip(1)
+        rr, uu, aa, oo = r[idx, :n], u[idx, :n], amp[idx, :, :n], off[idx, :, :n]
+        nv_n = np.maximum(_residual_powers(sub, sub_ys, rr, uu, aa, oo) / dof, 1e-300)
+        # The fit depends on the systems' relative weights only (and, with pose offsets, on the
+        # prior's scale): frames where these moved by less than 5 % keep their fit (one
+        # receiver, equal noise: most of them).
+        w_old = sub.weights
+        moved = np.max(np.abs(np.log((nv_n[:, :1] / nv_n) / (w_old / w_old[:, :1]))), axis=1) > 0.05
+        if sub.fits_offsets:
+            # the fit used sigma_0^2 = prior_scale / w_0; the residual now says nv_0
+            moved |= np.abs(np.log(prior_used[idx] / w_old[:, 0] / nv_n[:, 0])) > 0.05
+        mv = np.flatnonzero(moved)
+        if mv.size:
+            pol = sub.take(mv)
+            pol.weights = 1.0 / nv_n[mv]
+            pol.prior_scale = np.ones(mv.size)
+            rr[mv], uu[mv], aa[mv], oo[mv], _ = pol.lm(rr[mv], uu[mv], aa[mv], oo[mv], iterations=max_iterations)
+            nv_n[mv] = np.maximum(_residual_powers(pol, [y[mv] for y in sub_ys], rr[mv], uu[mv], aa[mv], oo[mv])
+                                  / dof, 1e-300)
+        r[idx, :n], u[idx, :n], amp[idx, :, :n], off[idx, :, :n] = rr, uu, aa, oo
+        nv[idx] = nv_n
+    return r, u, amp, nv, count
 
 
 def direct_task(fixed: dict, item):
