@@ -101,6 +101,10 @@ def _cmd_run(args: argparse.Namespace) -> int:
           f"({m['counts']['frames_no_targets']} without targets, {m['counts']['frames_no_coop']} without a "
           f"cooperator), wall {m['wall_s']:.1f} s")
     print(result.summary.to_string(index=False, float_format=lambda v: f"{v:.4g}"))
+    if not args.quiet:
+        from harness.run import format_profile
+
+        print(format_profile(m))
     tables = {"csv": "targets.csv, frames.csv", "parquet": "targets.parquet, frames.parquet",
               "both": "targets and frames as .csv and .parquet"}[args.format]
     print(f"wrote {out}/ ({tables}, summary.csv, timeseries.csv, plots, vehicles.npz, manifest.json, sumo/)")
@@ -192,30 +196,36 @@ def _cmd_localize(args: argparse.Namespace) -> int:
 
 
 def _cmd_bench(args: argparse.Namespace) -> int:
-    from harness.bench import format_table, run_bench, write_records
+    from harness.bench import format_table, plot_scaling, run_bench, write_records
     from harness.preflight import check_output_file
 
-    for option, value in (("--json", args.json), ("--csv", args.csv)):
+    for option, value in (("--json", args.json), ("--csv", args.csv), ("--plot", args.plot)):
         if value is not None:
             check_output_file(value, option=option)
     try:
         records = run_bench(
-            frames_paper=args.frames_paper, frames_single=args.frames_single, frames_batched=args.frames,
-            frames_large=args.frames_large, large_k=tuple(args.large_k), repeats=args.repeats,
+            ks=tuple(args.k), frames=args.frames, frames_min=args.frames_min, frames_paper=args.frames_paper,
+            frames_single=args.frames_single, two_step_k=tuple(args.two_step_k), repeats=args.repeats,
+            max_seconds=args.max_seconds, cooperative=args.cooperative, detection=args.detection,
             snr_r_db=args.snr_r, seed=args.seed, workers=args.workers,
-            progress=lambda r: print(f"bench: {r.method} K={r.K}: {r.frames_per_s:.0f} frames/s", file=sys.stderr),
+            progress=lambda r: print(f"bench: {r.method} K={r.K}: {r.frames_per_s:.1f} frames/s "
+                                     f"({r.frames} frames)", file=sys.stderr),
         )
     except ValueError as exc:
         raise UserError(str(exc)) from None
     print(format_table(records))
     write_records(records, json_path=args.json, csv_path=args.csv)
+    if args.plot is not None:
+        plot_scaling(records, args.plot)
+        print(f"wrote {args.plot}")
     return 0
 
 
 def build_parser() -> argparse.ArgumentParser:
     from harness.batch import MAX_RUNS
     from harness.localize.associate import ASSOCIATIONS
-    from harness.localize.estimate import ESTIMATORS
+    from harness.localize.estimate import DETECTIONS, ESTIMATORS
+    from harness.localize.pipeline import COOPERATIVE_METHODS
     from harness.localize.fuse import FUSIONS
     from harness.offline import MAX_TARGETS
     from harness.preflight import number
@@ -232,7 +242,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--set", action="append", metavar="KEY=VALUE", help="override a scenario field (repeatable)")
     p.add_argument("--time-bin", type=number(float, gt=0), default=10.0,
                    help="timeseries.csv bin width in s (default 10)")
-    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.add_argument("--quiet", action="store_true", help="no progress bar, no report of where the time went")
     p.add_argument("--workers", type=pos_int, default=None,
                    help=_WORKERS_HELP.format(what="localize in the SUMO process"))
     p.add_argument("--format", choices=("csv", "parquet", "both"), default="csv",
@@ -296,23 +306,35 @@ def build_parser() -> argparse.ArgumentParser:
                    help="cfar: probability that a noise-only frame gives a detection, per system (default 1e-3)")
     p.set_defaults(func=_cmd_localize)
 
-    p = sub.add_parser("bench", help="cooperative frames/s, MSE and peak memory of the paper, two-step (frame by frame, batched) and direct localizers")
-    p.add_argument("--frames", type=pos_int, default=2000, help="frames of the batched and direct runs at K = 4 (default 2000)")
+    p = sub.add_parser("bench", help="frames/s and MSE of the default cooperative localizer against the number of "
+                                     "targets K, with the paper's method and the two-step localizer at K = 4")
+    p.add_argument("--k", type=number(int, ge=1, le=MAX_TARGETS), nargs="+", default=[1, 2, 4, 10, 20, 40],
+                   metavar="K", help=f"target counts of the sweep (default 1 2 4 10 20 40; at most {MAX_TARGETS})")
+    p.add_argument("--frames", type=pos_int, default=2000,
+                   help="frames of the sweep up to K = 4 and of the batched two-step rows; beyond K = 4 the sweep "
+                        "takes FRAMES (4/K)^2, at least --frames-min (default 2000)")
+    p.add_argument("--frames-min", type=pos_int, default=32, help="fewest frames of a sweep point (default 32)")
+    p.add_argument("--max-seconds", type=number(float, gt=0), default=60.0, metavar="S",
+                   help="a point's repeats stop once its timings took S seconds, one at least (default 60)")
     p.add_argument("--frames-single", type=pos_int, default=200,
-                   help="frames of the default localizer frame by frame (default 200)")
+                   help="frames of the two-step localizer frame by frame (default 200)")
     p.add_argument("--frames-paper", type=pos_int, default=100,
                    help="frames of the paper's method frame by frame (default 100)")
-    p.add_argument("--frames-large", type=pos_int, default=500,
-                   help="frames of each batched and direct run at --large-k (default 500)")
-    p.add_argument("--large-k", type=number(int, ge=1, le=MAX_TARGETS), nargs="*", default=[10, 20], metavar="K",
-                   help=f"target counts beyond the paper's four, batched and direct (default 10 20; at most {MAX_TARGETS})")
+    p.add_argument("--two-step-k", type=number(int, ge=1, le=MAX_TARGETS), nargs="*", default=[4], metavar="K",
+                   help="target counts of the batched two-step localizer (default 4)")
+    p.add_argument("--cooperative", choices=COOPERATIVE_METHODS, default=None,
+                   help="the swept cooperative method (default the scenarios' localizer.cooperative)")
+    p.add_argument("--detection", choices=DETECTIONS, default=None,
+                   help="the swept method's detection rule (default the scenarios' localizer.detection)")
     p.add_argument("--repeats", type=pos_int, default=5, help="timings per measurement, median kept (default 5)")
     p.add_argument("--snr-r", type=number(float), default=20.0, metavar="DB", help="mono-static SNR in dB (default 20)")
     p.add_argument("--seed", type=count, default=0, help="root random seed (default 0)")
     p.add_argument("--workers", type=pos_int, default=None,
-                   help=_WORKERS_HELP.format(what="the batched localizer in this process"))
+                   help=_WORKERS_HELP.format(what="the batched localizers in this process"))
     p.add_argument("--json", default=None, metavar="FILE", help="write the table as a JSON list of records")
     p.add_argument("--csv", default=None, metavar="FILE", help="write the table as CSV")
+    p.add_argument("--plot", default="results/bench/scaling.png", metavar="FILE",
+                   help="PNG of frames/s and MSE per target against K, log-log (default results/bench/scaling.png)")
     p.set_defaults(func=_cmd_bench)
 
     from harness.viewcli import add_view_commands

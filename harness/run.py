@@ -51,7 +51,7 @@ from harness.localize.geometry import world_to_radar
 from harness.scene.folding import fold_delay, window_start_bi_s, window_start_mono_s
 from harness.scene.pose import PoseUncertainty, draw_pose_errors, with_pose_errors
 
-__all__ = ["run_scenario", "RunResult", "METHODS", "CRB_COLUMNS", "localize_frames"]
+__all__ = ["run_scenario", "RunResult", "METHODS", "CRB_COLUMNS", "localize_frames", "format_profile"]
 
 METHODS = ("mono", "bi", "coop")
 
@@ -81,6 +81,35 @@ class _Profile:
             yield
         finally:
             self.add(stage, time.perf_counter() - t0)
+
+
+#: Stages of the main process in the order ``harness run`` reports them, with their labels.
+_STAGES = (("sumo", "sumo"), ("frames", "frames"), ("radar", "radar"), ("localization", "localization"),
+           ("bounds", "metrics (CRB)"), ("writing", "writing"), ("vehicles", "vehicles"))
+
+
+def format_profile(manifest: dict) -> str:
+    """Where a run's wall time went, from its manifest (``profile_s``, ``wall_s``): a short block of text.
+
+    The stages are the main process's (they add up to the wall time but for ``other``);
+    ``localization`` there is the time spent starting estimator tasks and waiting for
+    their results, and the workers' own busy time, spent alongside, is given with it.
+    """
+    prof, wall = manifest.get("profile_s", {}), float(manifest["wall_s"])
+    share = (lambda v: f" ({100 * v / wall:.0f} %)") if wall > 0 else (lambda v: "")  # noqa: E731
+    parts = [f"{label} {prof[key]:.1f}{share(prof[key])}" for key, label in _STAGES if key in prof]
+    other = max(wall - sum(prof.get(k, 0.0) for k, _ in _STAGES), 0.0)
+    parts.append(f"other {other:.1f}{share(other)}")
+    lines = [f"time in s (wall {wall:.1f}): " + ", ".join(parts)]
+    more = []
+    if "localization_workers" in prof:
+        more.append(f"localizer workers ({manifest.get('localizer_workers', '?')}) busy "
+                    f"{prof['localization_workers']:.1f} s alongside")
+    if prof.get("sumo", 0.0) > 0:
+        more.append(f"wall / sumo {wall / prof['sumo']:.2f}")
+    if more:
+        lines.append("  " + "; ".join(more))
+    return "\n".join(lines)
 
 
 def _compact(mask: np.ndarray, count: int, *arrays):

@@ -1,5 +1,7 @@
 """The command line, in-process: harness paper and harness localize (good and malformed files)."""
 
+from pathlib import Path
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -121,27 +123,108 @@ def test_paper_bad_grid(tmp_path, capsys):
 
 def test_bench_tiny_run_writes_records(tmp_path, capsys):
     # Schema only: no test asserts a speed (timings belong in the benchmark itself).
-    out, csv = tmp_path / "bench.json", tmp_path / "bench.csv"
-    argv = ["bench", "--frames", "6", "--frames-single", "2", "--frames-paper", "2", "--frames-large", "3",
-            "--large-k", "6", "--repeats", "1", "--json", str(out), "--csv", str(csv)]
+    out, csv, png = tmp_path / "bench.json", tmp_path / "bench.csv", tmp_path / "plots" / "scaling.png"
+    argv = ["bench", "--k", "1", "4", "6", "--frames", "6", "--frames-min", "3", "--frames-single", "2",
+            "--frames-paper", "2", "--repeats", "2", "--json", str(out), "--csv", str(csv), "--plot", str(png)]
     assert main(argv) == 0
     import json
 
     records = json.loads(out.read_text())
-    assert [(r["method"], r["K"]) for r in records] == [
-        ("paper-literal", 4), ("paper", 4), ("default", 4), ("batched", 4), ("direct", 4), ("batched", 6),
-        ("direct", 6)]
+    assert [(r["method"], r["K"], r["frames"]) for r in records] == [
+        ("paper-literal", 4, 2), ("paper", 4, 2), ("two-step-frame", 4, 2), ("two-step", 4, 6), ("direct", 1, 6),
+        ("direct", 4, 6), ("direct", 6, 3)]  # K = 6: 6 (4/6)^2 = 2.7 frames, at least 3
     for r in records:
-        assert {"method", "K", "frames_per_s", "mse_m2", "peak_rss_mb"} <= set(r)
+        assert {"method", "K", "frames_per_s", "mse_m2", "peak_rss_mb", "repeats", "detection"} <= set(r)
         assert r["frames_per_s"] > 0 and r["peak_rss_mb"] > 0 and np.isfinite(r["mse_m2"]) and r["mse_m2"] >= 0
-    # The batched and frame-by-frame default compute the same estimates on the shared
-    # frames, so their common-frame MSE agrees to rounding; the two paper rows likewise.
+        assert r["repeats"] == 2 and r["detection"] == "known"
+        # the sweep's rows carry the joint CRB of their frames, a lower bound of the MSE here
+        # (20 dB: the estimates sit near it; 3-6 frames, so only the order of magnitude)
+        assert r["sweep"] == (r["method"] == "direct")
+        if r["sweep"]:
+            assert 0 < r["crb_m2"] < 10 * r["mse_m2"] and r["mse_m2"] < 1e-3
+    # The batched and frame-by-frame two-step localizer compute the same estimates on the
+    # shared frames, so their common-frame MSE agrees to rounding; the two paper rows likewise.
     common = {r["method"]: r["mse_common_m2"] for r in records if r["K"] == 4}
-    assert common["batched"] == pytest.approx(common["default"], rel=1e-6)
+    assert common["two-step"] == pytest.approx(common["two-step-frame"], rel=1e-6)
     assert common["paper"] == pytest.approx(common["paper-literal"], rel=1e-6)
     assert list(pd.read_csv(csv).method) == [r["method"] for r in records]
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     text = capsys.readouterr().out
-    assert "batched / paper-literal" in text and "direct / batched two-step: K = 4" in text
+    assert "K = 4, same run: direct / paper-literal" in text and "two-step: " in text
+    assert "direct frames/s ~ K^" in text and "least squares on log-log over K = 4, 6" in text
+    assert "capped: direct K = 6: 3 frames" in text
+
+
+def test_bench_cfar_sweep(tmp_path):
+    # --detection cfar: the sweep detects (direct once it has the rule, else the two-step
+    # localizer, as harness run) and fills Pd and false estimates per frame. At 20 dB and
+    # 8 frames of 2 well-separated targets every one is found and there is no false one
+    # (a false alarm has probability 1e-3 per frame and system).
+    import json
+
+    from harness.bench import direct_supports_cfar
+
+    out = tmp_path / "b.json"
+    assert main(["bench", "--k", "2", "--frames", "8", "--frames-single", "1", "--frames-paper", "1", "--repeats", "1",
+                 "--detection", "cfar", "--json", str(out), "--plot", str(tmp_path / "b.png")]) == 0
+    (sweep,) = [r for r in json.loads(out.read_text()) if r["sweep"]]
+    assert sweep["method"] == ("direct+cfar" if direct_supports_cfar() else "two-step+cfar")
+    assert sweep["detection"] == "cfar" and sweep["pd"] == 1.0 and sweep["false_per_frame"] == 0.0
+    assert 0 < sweep["mse_m2"] < 1e-3
+
+
+def test_bench_exponent_and_frame_schedule():
+    from harness.bench import BenchRecord, fitted_exponent, sweep_frames
+
+    # frames/s exactly 5000 K^-2.5 beyond K = 4; the K = 1, 2 points and a non-sweep row are not fitted
+    recs = [BenchRecord("direct", k, 10, 5000.0 * k**-2.5 * (3.0 if k < 4 else 1.0), 0.0, 1.0, 1.0, sweep=True)
+            for k in (1, 2, 4, 10, 20, 40)] + [BenchRecord("paper", 4, 10, 1.0, 0.0, 1.0, 1.0)]
+    assert fitted_exponent(recs) == pytest.approx(-2.5, abs=1e-9)
+    assert np.isnan(fitted_exponent(recs[:3]))
+    assert [sweep_frames(k, 2000, 32) for k in (1, 2, 4, 10, 20, 40)] == [2000, 2000, 2000, 320, 80, 32]
+
+
+def test_bench_targets_resolvable():
+    # The sweep's scenes: 40 targets fit the paper's field of view with every pair 5 m and one
+    # mono-static resolution cell (1 m in range or 0.2 in sin DOA) apart.
+    from harness.bench import _scene, random_targets
+
+    setup = _scene(40, 0)
+    xy = setup.targets
+    r, u = np.hypot(*xy.T), xy[:, 1] / np.hypot(*xy.T)
+    i, j = np.triu_indices(len(xy), 1)
+    assert len(xy) == 40 and np.all((r >= 5) & (r <= 45) & (np.abs(u) <= np.sin(np.pi / 3) + 1e-12))
+    assert np.all(np.hypot(*(xy[i] - xy[j]).T) >= 5.0)
+    assert np.all(np.maximum(np.abs(r[i] - r[j]) / 1.0, np.abs(u[i] - u[j]) / 0.2) >= 1.0 - 1e-9)
+    # without the cell condition the same seed gives pairs in one cell (the scene before)
+    old = random_targets(np.random.default_rng(np.random.SeedSequence([0, 40])), 40)
+    r, u = np.hypot(*old.T), old[:, 1] / np.hypot(*old.T)
+    assert np.any((np.abs(r[i] - r[j]) < 1.0) & (np.abs(u[i] - u[j]) < 0.2))
+    with pytest.raises(ValueError, match="do not fit"):
+        random_targets(np.random.default_rng(0), 100, min_sep_m=20.0)
+
+
+def test_run_reports_where_the_time_went_unless_quiet(tmp_path, capsys, monkeypatch):
+    # run_scenario replaced by a finished run's result: what main prints from its manifest
+    import harness.run
+    from harness.run import RunResult
+
+    manifest = {"seed": 1, "counts": {"frames": 10, "frames_no_targets": 2, "frames_no_coop": 3}, "wall_s": 20.0,
+                "localizer_workers": 2, "profile_s": {"sumo": 8.0, "frames": 1.0, "radar": 0.5, "localization": 6.0,
+                                                      "localization_workers": 11.0, "bounds": 1.5, "writing": 2.0}}
+    summary = pd.DataFrame({"method": ["mono", "bi", "coop"], "rmse_m": [0.3, 0.2, 0.1]})
+    monkeypatch.setattr(harness.run, "run_scenario", lambda *a, out, **k: RunResult(out, summary, manifest))
+    tiny = tmp_path / "tiny.yaml"
+    tiny.write_text(f"name: tiny\nnetwork: {Path(__file__).resolve().parent.parent / 'sumo_nets' / 'grid.net.xml'}\n")
+    assert main(["run", str(tiny), "--out", str(tmp_path / "a")]) == 0
+    out = capsys.readouterr().out
+    assert ("time in s (wall 20.0): sumo 8.0 (40 %), frames 1.0 (5 %), radar 0.5 (2 %), localization 6.0 (30 %), "
+            "metrics (CRB) 1.5 (8 %), writing 2.0 (10 %), other 1.0 (5 %)") in out
+    assert "localizer workers (2) busy 11.0 s alongside; wall / sumo 2.50" in out
+    assert out.index("time in s") > out.index("rmse_m")
+    assert main(["run", str(tiny), "--out", str(tmp_path / "b"), "--quiet"]) == 0
+    out = capsys.readouterr().out
+    assert "rmse_m" in out and "time in s" not in out and "wall / sumo" not in out
 
 
 def test_bench_bad_count(capsys):

@@ -85,11 +85,21 @@ def test_ego_positions_match_plain_sumo(small_run, tmp_path):
         assert abs(row.ego_x_m - x) < 2e-6 and abs(row.ego_y_m - y) < 2e-6  # fcd --precision 6
 
 
-def test_same_seed_same_bytes(small_run):
+def test_same_seed_same_bytes(small_run, capsys):
+    # (without --quiet, so it also reports where the time went, from the manifest)
     again = small_run / "again"
-    assert main(["run", str(small_run / "small.yaml"), "--out", str(again), "--quiet", "--time-bin", "5"]) == 0
+    assert main(["run", str(small_run / "small.yaml"), "--out", str(again), "--time-bin", "5"]) == 0
     for name in ("targets.csv", "frames.csv", "summary.csv", "timeseries.csv", "vehicles.npz"):
         assert (again / name).read_bytes() == (small_run / "run" / name).read_bytes(), name
+    out = capsys.readouterr().out
+    prof = json.loads((again / "manifest.json").read_text())["profile_s"]
+    m = json.loads((again / "manifest.json").read_text())
+    line = next(x for x in out.splitlines() if x.startswith("time in s"))
+    assert line.startswith(f"time in s (wall {m['wall_s']:.1f}): sumo {prof['sumo']:.1f} (")
+    for key, label in (("localization", "localization"), ("writing", "writing"), ("frames", "frames")):
+        assert f"{label} {prof[key]:.1f} (" in line
+    assert f"wall / sumo {m['wall_s'] / prof['sumo']:.2f}" in out
+    assert out.index("time in s") > out.index("coop")  # after the summary table
 
 
 def test_parquet_holds_the_csv_values(small_run):
