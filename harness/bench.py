@@ -60,8 +60,8 @@ from functools import partial
 
 import numpy as np
 
-from harness.localize.direct import direct_estimate, direct_task
-from harness.localize.estimate import DEFAULT_MAX_TARGETS, block_frames
+from harness.localize.direct import direct_block_frames, direct_estimate, direct_task
+from harness.localize.estimate import DEFAULT_MAX_TARGETS
 from harness.localize.parallel import map_blocks, peak_rss_mb, pool_peak_rss_mb, process_pool, resolve_workers
 from harness.localize.pipeline import LOCALIZE_BLOCK, PAPER_OPTIONS, LocalizerOptions, combine, localize
 from harness.localize.reference import paper_estimate_literal
@@ -242,7 +242,7 @@ def _block_frames(setup: PaperSetup, options: LocalizerOptions | None) -> int:
     """Frames per block of a pooled row (the two-step localizer's blocks, or the direct estimator's)."""
     if options is None or options.cooperative != "direct":
         return LOCALIZE_BLOCK
-    return block_frames(2 * (options.max_targets if options.detection == "cfar" else len(setup.targets_xy)))
+    return direct_block_frames(options.max_targets if options.detection == "cfar" else len(setup.targets_xy), 2)
 
 
 def _measure(method, setup, tr, options, *, per_frame, frames, repeats, max_seconds=math.inf, workers=None,

@@ -39,7 +39,7 @@ from harness.config import Scenario
 from harness.frames import FrameBatch, choose_egos, concatenate_frames, make_frames, required_context_range_m
 from harness.io.parquet import TableStreams, table_stream
 from harness.io.results import FRAME_COLUMNS, GOSPA_COLUMNS, TARGET_COLUMNS, CsvStream, write_json
-from harness.localize.direct import direct_task
+from harness.localize.direct import direct_block_frames, direct_task
 from harness.localize.estimate import Estimates, block_frames, estimate_task
 from harness.localize.parallel import WorkerMemory, peak_rss_mb, process_pool, resolve_workers
 from harness.localize.geometry import bistatic_location, mono_location
@@ -245,7 +245,7 @@ def start_frames(batch: FrameBatch, *, scenario: Scenario, options: LocalizerOpt
         for (k, s_f), idx in _groups(k_union, batch.num_coops):
             if k == 0 or s_f == 0:
                 continue
-            step = block_frames((1 + s_f) * int(k))
+            step = direct_block_frames(int(k), 1 + s_f)
             for i in range(0, idx.size, step):
                 f = idx[i : i + step]
                 tasks.append(("direct", "coop", f, int(k), (list(y_all[f, : 1 + s_f].swapaxes(0, 1)),

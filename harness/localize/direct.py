@@ -55,15 +55,15 @@ import scipy.fft
 
 from harness.localize import detect
 from harness.localize.detect import DEFAULT_PFA
-from harness.localize.estimate import (DEFAULT_GRID, DEFAULT_MAX_TARGETS, GRID_CELLS, _Model, _peak_offsets, _power,
-                                       block_frames)
+from harness.localize.estimate import (DEFAULT_GRID, DEFAULT_MAX_TARGETS, FRAME_BLOCK, GRID_CELLS, _Model,
+                                       _peak_offsets, _power)
 from harness.localize.parallel import peak_rss_mb
 from harness.localize.geometry import radar_to_world, world_to_radar
 from harness.radar.signal import cis_powers, weighted_grams
 from harness.radar.waveform import SPEED_OF_LIGHT_M_S, code_spectrum
 from harness.scene.pose import PoseUncertainty, bistatic_delay_var_s2
 
-__all__ = ["DirectEstimates", "direct_estimate", "direct_task", "search_threshold"]
+__all__ = ["DirectEstimates", "direct_estimate", "direct_task", "search_threshold", "direct_block_frames"]
 
 #: cos(theta) is kept above this in the bi-static delay's derivative in u, which grows as
 #: 1 / cos(theta) at endfire (u = +-1).
@@ -73,6 +73,23 @@ _MIN_RANGE_M = 0.05
 _REDETECT_RATIO = 30.0
 #: Levenberg-Marquardt steps on the first detection alone before it is cancelled.
 _SINGLE_ITERATIONS = 20
+
+
+#: Bytes of the final joint fit's normal matrices a block may hold.
+_BLOCK_NORMAL_BYTES = 32 * 2**20
+
+
+def direct_block_frames(num_targets: int, num_systems: int = 2) -> int:
+    """Frames per block of :func:`direct_estimate` for K targets and S + 1 systems.
+
+    A block's working set is set by the joint fit's normal matrices, ``(P K)^2`` doubles per
+    frame with ``P = 3 S + 4`` parameters per target (amplitudes, location, pose offsets; the
+    other arrays grow as K or K^2 with far smaller factors): blocks hold 32 MiB of
+    them, at least 16 and at most :data:`~harness.localize.estimate.FRAME_BLOCK` frames (53 at
+    K = 40 with one cooperator). Larger blocks spread numpy's per-call cost over more frames.
+    """
+    n = (3 * (max(int(num_systems), 1) - 1) + 4) * max(int(num_targets), 1)
+    return int(max(16, min(FRAME_BLOCK, _BLOCK_NORMAL_BYTES // (8 * n * n))))
 
 
 @dataclass(frozen=True)
@@ -630,7 +647,7 @@ def direct_estimate(
     amp = np.zeros((F, n_sys, K), dtype=complex)
     nv_out = np.zeros((F, n_sys))
     count = np.zeros(F, dtype=np.int64)
-    blk = block_frames(max(K, 1) * n_sys)
+    blk = direct_block_frames(K, n_sys)
     for i in range(0, F, blk):
         sl = slice(i, i + blk)
         args = ([y[sl].astype(complex, copy=False) for y in ys], [sp if len(sp) == 1 else sp[sl] for sp in spectra],
