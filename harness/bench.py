@@ -28,7 +28,8 @@ in sin(DOA)), so that each pair is resolvable and the MSE measures the localizer
 unresolvable pairs. Forty targets fit: the sector holds about 350 such cells.
 
 Bounded time per point: the sweep's frames shrink with K (``frames`` up to K = 4, then
-``frames (4 / K)^2``, at least ``frames_min``: the cost grows faster than K), and a point's
+``frames (4 / K)^2``, at least ``frames_min`` and two of the estimator's blocks: the cost
+grows faster than K), and a point's
 repeats stop once its timings took ``max_seconds`` (at least one is made); both caps are
 noted under the table.
 
@@ -158,11 +159,15 @@ def _scene(num_targets: int, seed: int) -> PaperSetup:
     )
 
 
-def sweep_frames(k: int, frames: int, frames_min: int) -> int:
-    """Frames of the sweep's point at K targets: ``frames`` up to K = 4, then ``frames (4 / K)^2``, >= ``frames_min``."""
-    if k <= 4:
-        return int(frames)
-    return int(min(frames, max(frames_min, math.floor(frames * (4.0 / k) ** 2))))
+def sweep_frames(k: int, frames: int, frames_min: int, block: int = 1) -> int:
+    """Frames of the sweep's point at K targets.
+
+    ``frames`` up to K = 4, then ``frames (4 / K)^2``, at least ``frames_min``, and at least
+    two of the estimator's blocks of ``block`` frames (at most ``frames``), so that two
+    workers both have a block.
+    """
+    n = int(frames) if k <= 4 else int(min(frames, max(frames_min, math.floor(frames * (4.0 / k) ** 2))))
+    return max(n, min(2 * int(block), int(frames)))
 
 
 def _literal(setup: PaperSetup, tr, frames: int):
@@ -381,13 +386,17 @@ def run_bench(
           measure("paper", setup4, tr4, PAPER_OPTIONS, True, frames_paper),
           measure("two-step-frame", setup4, tr4, two_step, True, frames_single)]
     common = min(frames_paper, frames_single, frames)
-    scenes = {}
+    def sweep_options(k):
+        return swept if detection != "cfar" else replace(swept, max_targets=max(DEFAULT_MAX_TARGETS, 2 * k))
+
+    scenes, n_sweep = {}, {}
     for k in sorted(set(ks) | set(two_step_k)):
+        setup_k = setup4 if k == 4 else _scene(k, seed)
+        n_sweep[k] = sweep_frames(k, frames, frames_min, _block_frames(setup_k, sweep_options(k)))
         if k == 4:
             scenes[k] = setup4, tr4
             continue
-        n = max(sweep_frames(k, frames, frames_min), frames if k in two_step_k else 0)
-        setup_k = _scene(k, seed)
+        n = max(n_sweep[k] if k in ks else 0, frames if k in two_step_k else 0)
         # one noise stream per K, whatever else the run measures
         scenes[k] = setup_k, simulate_trials(setup_k, snr_r_db, n, np.random.default_rng(
             np.random.SeedSequence([seed, 2, k])), codes)
@@ -395,11 +404,9 @@ def run_bench(
     if 4 in two_step_k:
         k4.append(measure("two-step", setup4, tr4, two_step, False, frames))
     for k in sorted(set(ks)):
-        setup_k, tr_k = scenes[k]
-        n = sweep_frames(k, frames, frames_min)
-        cap = () if n == frames else (f"{n} frames (frames (4 / K)^2, at least {frames_min})",)
-        options = swept if detection != "cfar" else replace(swept, max_targets=max(DEFAULT_MAX_TARGETS, 2 * k))
-        xy = measure(sweep_name, setup_k, tr_k, options, False, n, sweep=True, notes=cap)
+        n = n_sweep[k]
+        cap = () if n == frames else (f"{n} frames (frames (4 / K)^2, at least {frames_min} and two blocks)",)
+        xy = measure(sweep_name, *scenes[k], sweep_options(k), False, n, sweep=True, notes=cap)
         if k == 4:
             k4.append(xy)
     for k in sorted(set(two_step_k) - {4}):

@@ -125,18 +125,19 @@ def test_bench_tiny_run_writes_records(tmp_path, capsys):
     # Schema only: no test asserts a speed (timings belong in the benchmark itself).
     out, csv, png = tmp_path / "bench.json", tmp_path / "bench.csv", tmp_path / "plots" / "scaling.png"
     argv = ["bench", "--k", "1", "4", "6", "--frames", "6", "--frames-min", "3", "--frames-single", "2",
-            "--frames-paper", "2", "--repeats", "2", "--json", str(out), "--csv", str(csv), "--plot", str(png)]
+            "--frames-paper", "2", "--repeats", "2", "--max-seconds", "1e-6", "--json", str(out), "--csv", str(csv),
+            "--plot", str(png)]
     assert main(argv) == 0
     import json
 
     records = json.loads(out.read_text())
     assert [(r["method"], r["K"], r["frames"]) for r in records] == [
         ("paper-literal", 4, 2), ("paper", 4, 2), ("two-step-frame", 4, 2), ("two-step", 4, 6), ("direct", 1, 6),
-        ("direct", 4, 6), ("direct", 6, 3)]  # K = 6: 6 (4/6)^2 = 2.7 frames, at least 3
+        ("direct", 4, 6), ("direct", 6, 6)]  # K = 6: 6 (4/6)^2 = 2.7 frames, but two blocks (at most 6)
     for r in records:
         assert {"method", "K", "frames_per_s", "mse_m2", "peak_rss_mb", "repeats", "detection"} <= set(r)
         assert r["frames_per_s"] > 0 and r["peak_rss_mb"] > 0 and np.isfinite(r["mse_m2"]) and r["mse_m2"] >= 0
-        assert r["repeats"] == 2 and r["detection"] == "known"
+        assert r["repeats"] == 1 and r["detection"] == "known"  # the time cap stopped each after one
         # the sweep's rows carry the joint CRB of their frames, a lower bound of the MSE here
         # (20 dB: the estimates sit near it; 3-6 frames, so only the order of magnitude)
         assert r["sweep"] == (r["method"] == "direct")
@@ -152,7 +153,7 @@ def test_bench_tiny_run_writes_records(tmp_path, capsys):
     text = capsys.readouterr().out
     assert "K = 4, same run: direct / paper-literal" in text and "two-step: " in text
     assert "direct frames/s ~ K^" in text and "least squares on log-log over K = 4, 6" in text
-    assert "capped: direct K = 6: 3 frames" in text
+    assert "capped: direct K = 6: 1 of 2 repeats (time cap 1e-06 s)" in text
 
 
 def test_bench_cfar_sweep(tmp_path):
@@ -182,6 +183,9 @@ def test_bench_exponent_and_frame_schedule():
     assert fitted_exponent(recs) == pytest.approx(-2.5, abs=1e-9)
     assert np.isnan(fitted_exponent(recs[:3]))
     assert [sweep_frames(k, 2000, 32) for k in (1, 2, 4, 10, 20, 40)] == [2000, 2000, 2000, 320, 80, 32]
+    # at least two blocks of the estimator (both workers busy), at most the frames asked for
+    assert [sweep_frames(k, 2000, 32, b) for k, b in ((10, 256), (20, 213), (40, 53))] == [512, 426, 106]
+    assert sweep_frames(40, 20, 3, 53) == 20
 
 
 def test_bench_targets_resolvable():
