@@ -225,6 +225,18 @@ def _titles(fig, ax, title: str, subtitle: str, clean) -> None:
         ax.set_title(textwrap.fill(clean(subtitle), width), fontsize=8, color="0.3")
 
 
+def _legend(ax, **kw) -> None:
+    """``ax.legend(**kw)`` if the axes have labelled artists; else a note that there is no data.
+
+    A run with no localized target has no curves: matplotlib would warn ("No artists with
+    labels found") and draw an empty box.
+    """
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(**kw)
+    else:
+        ax.text(0.5, 0.5, "no localized targets", transform=ax.transAxes, ha="center", va="center", color="0.4")
+
+
 def _log_ticks(axis, *, percent: bool = False) -> None:
     """Plain decimal labels on a log axis (0.01, 0.02, 0.05, 0.1, ...; 1, 2, 5 subdivisions
     while the axis spans at most three decades), one format throughout."""
@@ -317,7 +329,7 @@ def binned_errors(path: Path, table: pd.DataFrame, *, x: str, xlabel: str, title
             ax.set_ylabel(f"{label} [{unit}]")
             ax.grid(True, which="major", alpha=0.35)
             ax.grid(True, which="minor", alpha=0.1)
-        axes[1].legend(ncols=2 if has_crb else 1, loc="best")
+        _legend(axes[1], ncols=2 if has_crb else 1, loc="best")
         for m in methods:
             g = table[table["method"] == m].sort_values(x)
             st = method_style(m, methods)
@@ -390,7 +402,7 @@ def error_ccdf(path: Path, errors: dict[str, np.ndarray], *, title: str, subtitl
         ax.set_ylabel("fraction of targets with error ≥ x")
         ax.grid(True, which="major", alpha=0.35)
         ax.grid(True, which="minor", alpha=0.1)
-        ax.legend(loc="lower left")
+        _legend(ax, loc="lower left")
         _titles(fig, ax, title, subtitle, clean)
         fig.savefig(path, dpi=110)
         plt.close(fig)

@@ -17,12 +17,12 @@ SCENARIO = {"name": "東京 rush", "simulation": {"seed": 3}, "radar": {"max_ran
             "pairing": {"policy": "nearest", "comm_range_m": 100.0}}
 
 
-def fake_run(path, rng, *, frames=200, crb=True, misses=True):
+def fake_run(path, rng, *, frames=200, crb=True, misses=True, max_targets=5):
     """A run folder with targets/frames tables as harness run writes them (random values)."""
     t_rows, f_rows = [], []
     for i in range(frames):
         time_s, ego = 0.5 * (i // 4), f"e{i % 4}"
-        k = int(rng.integers(0, 6))
+        k = int(rng.integers(0, max_targets + 1))
         f_rows.append({"time_s": time_s, "ego_id": ego, "coop_id": "c", "status": "ok" if k else "no_targets",
                        "num_targets": k, "num_mono": k, "num_bi": k})
         for j in range(k):
@@ -36,7 +36,8 @@ def fake_run(path, rng, *, frames=200, crb=True, misses=True):
                 if crb:
                     row.update(crb_mono_m=0.01 * r / 10, crb_bi_m=0.005 * r / 10, crb_coop_m=0.004 * r / 10)
                 t_rows.append(row)
-    t = pd.DataFrame(t_rows)
+    t = pd.DataFrame(t_rows, columns=["time_s", "ego_id", "target_id", "method", "err_m", "range_m",
+                                      *(["crb_mono_m", "crb_bi_m", "crb_coop_m"] if crb else [])])
     f = pd.DataFrame(f_rows)
     path.mkdir(parents=True, exist_ok=True)
     with CsvStream(path / "targets.csv", t.columns) as w:
@@ -76,6 +77,16 @@ def test_figures_written_without_optional_columns(tmp_path, rng):
     assert [p.name for p in written] == list(RUN_FIGURES)
     for p in written:
         assert p.stat().st_size > 10_000, p
+
+
+def test_figures_of_a_run_without_targets_draw_no_warnings(tmp_path, rng):
+    """Nothing in view all run: no curves, so no legend (matplotlib warns of an empty one)."""
+    fake_run(tmp_path, rng, frames=20, max_targets=0)
+    assert len(load_errors(tmp_path).err_m) == 0
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        written = write_run_figures(tmp_path, time_bin_s=5.0)
+    assert [p.name for p in written] == list(RUN_FIGURES)
 
 
 def test_ccdf_points_tail():

@@ -176,6 +176,21 @@ def test_bad_scenario_writes_nothing(tmp_path, capsys, yaml_text, needle):
     assert not out.exists()
 
 
+def test_a_run_with_nothing_in_view_warns_nothing(tmp_path, capsys):
+    """Targets only between 0.5 and 0.6 m: every frame is empty, the run still completes,
+    and its figures (no curves, so no legends) raise no warning of any kind."""
+    import warnings
+
+    path = tmp_path / "none.yaml"
+    path.write_text(SMALL.replace("duration_s: 40", "duration_s: 18") + "radar: {max_range_m: 0.6, min_range_m: 0.5}\n")
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert main(["run", str(path), "--out", str(tmp_path / "run"), "--quiet", "--workers", "1"]) == 0
+    frames = pd.read_csv(tmp_path / "run" / "frames.csv")
+    assert len(frames) > 0 and (frames["num_targets"] == 0).all()
+    assert "Warning" not in capsys.readouterr().err
+
+
 def test_interrupted_run_exits_130_and_leaves_no_results(tmp_path, capsys, monkeypatch):
     import harness.run
 
