@@ -41,7 +41,7 @@ from harness.io.parquet import TableStreams, table_stream
 from harness.io.results import FRAME_COLUMNS, GOSPA_COLUMNS, TARGET_COLUMNS, CsvStream, write_json
 from harness.localize.direct import direct_block_frames, direct_task
 from harness.localize.estimate import Estimates, block_frames, estimate_task
-from harness.localize.parallel import WorkerMemory, peak_rss_mb, process_pool, resolve_workers
+from harness.localize.parallel import WorkerMemory, peak_rss_mb, process_pool, resolve_workers, stop_pool
 from harness.localize.geometry import bistatic_location, mono_location
 from harness.localize.pipeline import LocalizerOptions, combine, combine_detected
 from harness.metrics import ErrorAccumulator, SetAccumulator, gospa, match_to_truth
@@ -269,9 +269,13 @@ def start_frames(batch: FrameBatch, *, scenario: Scenario, options: LocalizerOpt
             results = [estimate_task(fixed, (*arrays, k))[0] if kind == "est"
                        else direct_task(fixed_direct, (*arrays, k))[0] for kind, _, _, k, arrays in tasks]
         else:
-            results = [executor.submit(partial(estimate_task, fixed), (*arrays, k)) if kind == "est"
-                       else executor.submit(partial(direct_task, fixed_direct), (*arrays, k))
-                       for kind, _, _, k, arrays in tasks]
+            # A pool spawns its workers in its first submits: a signal there would leave a half-
+            # started worker the pool does not know (not killed; it fails on its own, printing
+            # "EOFError: Ran out of input"), so it waits until the tasks are all submitted.
+            with interrupts.deferred():
+                results = [executor.submit(partial(estimate_task, fixed), (*arrays, k)) if kind == "est"
+                           else executor.submit(partial(direct_task, fixed_direct), (*arrays, k))
+                           for kind, _, _, k, arrays in tasks]
     return _Job(batch, codes, [(name, idx, k) for _, name, idx, k, _ in tasks], results, memory,
                 y_all if options.cooperative == "two_step" else None)
 
@@ -654,16 +658,8 @@ def _shutting_down(pool):
     try:
         yield
     except BaseException:
-        # Stop now: a worker's running task (seconds at large K) is not waited for. Its queue
-        # may hold a chunk's observations (MBs) in a full pipe no worker reads any more: the
-        # feeder thread would block the exit for ever unless its join is cancelled.
-        with interrupts.deferred(raise_after=False):
-            queue = getattr(pool, "_call_queue", None)
-            if queue is not None:
-                queue.cancel_join_thread()
-            for proc in list((getattr(pool, "_processes", None) or {}).values()):
-                proc.kill()
-            pool.shutdown(wait=False, cancel_futures=True)
+        with interrupts.deferred(raise_after=False):  # a second Ctrl-C does not cut the teardown short
+            stop_pool(pool)
         raise
     pool.shutdown(wait=True)
 

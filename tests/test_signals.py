@@ -119,7 +119,7 @@ def trials(scenario: Path, work: Path, count: int, *, seed: int = 14, report=pri
         rec = {"trial": i, "signal": signal.Signals(sig).name, "to": "group" if group else "process",
                "at_s": round(delay, 2), "exit": rc, "stop_s": round(stop_s, 2), "finished_first": finished_first,
                "folder_as_before": after == before, "leftovers": leftovers(target),
-               "group_gone": group_gone(proc.pid), "stderr": err.strip().splitlines()[-1:] if err else []}
+               "group_gone": group_gone(proc.pid), "stderr": err.strip().splitlines() if err else []}
         records.append(rec)
         report(rec)
     return records
@@ -138,6 +138,56 @@ def test_signals_during_runs_stop_them_and_leave_the_folder_as_it_was(tmp_path):
     (tmp_path / "small.yaml").write_text(SMALL)
     for rec in trials(tmp_path / "small.yaml", tmp_path, 5, report=lambda r: None):
         check(rec)
+
+
+def test_a_stopped_pool_leaves_no_worker_and_no_thread():
+    """After :func:`stop_pool` (a run's teardown on a signal) nothing of the pool runs: its manager
+    thread, left tearing the pipes down, raced the interpreter's exit hook, which then printed
+    "OSError: [Errno 9] Bad file descriptor" after the run's one line (1 in 25 interrupts)."""
+    from concurrent.futures import process
+
+    from harness.localize.parallel import process_pool, stop_pool
+
+    pool = process_pool(2)
+    futures = [pool.submit(time.sleep, 60) for _ in range(6)]
+    workers, manager = list(pool._processes.values()), pool._executor_manager_thread
+    assert len(workers) == 2 and manager.is_alive()
+    stop_pool(pool)
+    assert not manager.is_alive()
+    assert process._threads_wakeups[manager]._closed  # the exit hook has nothing left to write to
+    assert [w.exitcode for w in workers] == [-signal.SIGKILL] * 2
+    assert all(f.done() for f in futures)
+
+
+@pytest.mark.slow
+def test_a_signal_while_the_pool_starts_waits_for_the_submits(tmp_path, monkeypatch, capsys):
+    """The first submits spawn the workers: a signal among them is raised once all are made (a
+    worker cut half-way through its start is not the pool's, escapes the teardown and prints
+    "EOFError: Ran out of input" on its own)."""
+    from concurrent.futures import Executor, Future
+
+    import harness.run
+    from harness.cli import main
+
+    class Interrupting(Executor):
+        calls = 0
+
+        def submit(self, fn, /, *args, **kwargs):
+            Interrupting.calls += 1
+            if Interrupting.calls == 1:
+                os.kill(os.getpid(), signal.SIGINT)  # its handler runs at once, inside this submit
+            f = Future()
+            f.set_result(None)
+            return f
+
+    monkeypatch.setattr(harness.run, "process_pool", lambda n: Interrupting())
+    (tmp_path / "small.yaml").write_text(SMALL)
+    out = tmp_path / "run"
+    assert main(["run", str(tmp_path / "small.yaml"), "--out", str(out), "--quiet", "--workers", "2"]) == 130
+    assert Interrupting.calls > 1  # the chunk's other tasks were submitted after the signal
+    err = capsys.readouterr().err.strip()
+    assert err.splitlines() == [f"harness: interrupted (SIGINT); {out}/ is as it was before the run"], err
+    assert not out.exists() and leftovers(out) == []
 
 
 def test_a_swallowed_interrupt_still_stops_the_run(tmp_path, monkeypatch, capsys):

@@ -22,7 +22,7 @@ import sys
 import time
 from concurrent.futures import Executor, ProcessPoolExecutor, ThreadPoolExecutor
 
-__all__ = ["process_pool", "map_blocks", "thread_map", "resolve_workers", "resolve_threads", "peak_rss_mb",
+__all__ = ["process_pool", "stop_pool", "map_blocks", "thread_map", "resolve_workers", "resolve_threads", "peak_rss_mb",
            "pool_peak_rss_mb", "WorkerMemory"]
 
 
@@ -84,6 +84,33 @@ def process_pool(workers: int | None = None) -> ProcessPoolExecutor:
     """
     return ProcessPoolExecutor(resolve_workers(workers), mp_context=multiprocessing.get_context("spawn"),
                                initializer=_init_worker)
+
+
+def stop_pool(pool: ProcessPoolExecutor, *, timeout_s: float = 2.0) -> None:
+    """Stop ``pool`` now, on an error or a signal: its workers are killed, not waited for.
+
+    A worker's running task (seconds at large K) is not waited for, and the queue may hold
+    a chunk's observations (MBs) in a full pipe no worker reads any more: its feeder thread
+    would block the exit for ever unless its join is cancelled. The pool's manager thread
+    is then joined (at most ``timeout_s``, as are the dying workers): left running, it tears
+    the pool's pipes down while the interpreter's exit hook of :mod:`concurrent.futures`
+    writes to one of them without a lock, and the exit prints a stray traceback
+    (``OSError: [Errno 9] Bad file descriptor``) after the command's last line. Call it with
+    signals held back (:func:`harness.interrupts.deferred`).
+    """
+    queue = getattr(pool, "_call_queue", None)
+    if queue is not None:
+        queue.cancel_join_thread()
+    procs = list((getattr(pool, "_processes", None) or {}).values())
+    for proc in procs:
+        proc.kill()
+    manager = getattr(pool, "_executor_manager_thread", None)
+    deadline = time.monotonic() + timeout_s
+    for proc in procs:
+        proc.join(max(deadline - time.monotonic(), 0.0))
+    pool.shutdown(wait=False, cancel_futures=True)
+    if manager is not None:  # it sees the dead workers, fails what was pending and closes its pipes
+        manager.join(max(deadline - time.monotonic(), 0.0))
 
 
 def peak_rss_mb() -> float:
