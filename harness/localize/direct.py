@@ -55,8 +55,8 @@ import scipy.fft
 
 from harness.localize import detect
 from harness.localize.detect import DEFAULT_PFA
-from harness.localize.estimate import (DEFAULT_GRID, DEFAULT_MAX_TARGETS, FRAME_BLOCK, GRID_CELLS, _Model,
-                                       _peak_offsets, _power)
+from harness.localize.estimate import (DEFAULT_GRID, DEFAULT_MAX_TARGETS, GRID_CELLS, _Model, _peak_offsets, _power,
+                                       block_frames)
 from harness.localize.parallel import peak_rss_mb
 from harness.localize.geometry import radar_to_world, world_to_radar
 from harness.radar.signal import cis_powers, weighted_grams
@@ -75,21 +75,16 @@ _REDETECT_RATIO = 30.0
 _SINGLE_ITERATIONS = 20
 
 
-#: Bytes of the final joint fit's normal matrices a block may hold.
-_BLOCK_NORMAL_BYTES = 32 * 2**20
-
-
 def direct_block_frames(num_targets: int, num_systems: int = 2) -> int:
     """Frames per block of :func:`direct_estimate` for K targets and S + 1 systems.
 
-    A block's working set is set by the joint fit's normal matrices, ``(P K)^2`` doubles per
-    frame with ``P = 3 S + 4`` parameters per target (amplitudes, location, pose offsets; the
-    other arrays grow as K or K^2 with far smaller factors): blocks hold 32 MiB of
-    them, at least 16 and at most :data:`~harness.localize.estimate.FRAME_BLOCK` frames (53 at
-    K = 40 with one cooperator). Larger blocks spread numpy's per-call cost over more frames.
+    :func:`harness.localize.estimate.block_frames` of ``(S + 1) K`` targets: the joint fits'
+    normal matrices grow as K^2 per frame. Blocks sized by those matrices alone (32 MiB of
+    them: 256 frames at K = 10 and 213 at K = 20 instead of 125 and 31) were no faster with
+    the joint re-fits (interleaved, one process: 0.92x and 0.93x) and held 160 MiB per
+    block at K = 20.
     """
-    n = (3 * (max(int(num_systems), 1) - 1) + 4) * max(int(num_targets), 1)
-    return int(max(16, min(FRAME_BLOCK, _BLOCK_NORMAL_BYTES // (8 * n * n))))
+    return block_frames(max(int(num_targets), 1) * max(int(num_systems), 1))
 
 
 @dataclass(frozen=True)
