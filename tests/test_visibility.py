@@ -112,3 +112,32 @@ def test_leg_blocked_excludes_its_own_vehicles_and_matches_a_loop():
     with pytest.raises(ValueError, match="sensor_xy"):
         leg_blocked(sensor[:3], center[:2], group[:2], center_xy=center, heading_rad=heading, length_m=length,
                     width_m=width, group_ptr=ptr, group_index=index, exclude=excl[:2])
+
+
+def test_leg_blocked_prefilter_changes_nothing_far_vehicles_and_grazes():
+    # leg_blocked skips the slab test for footprints too far from a leg to touch it; against
+    # the slab test on every pair the answers must be identical: vehicles spread over
+    # +-150 m (most far from the 5-50 m legs) and legs that only graze a footprint's edge or
+    # corner (a graze counts as blocked).
+    rng = np.random.default_rng(8)
+    v = 300
+    center = rng.uniform(-150, 150, (v, 2))
+    heading = rng.uniform(-np.pi, np.pi, v)
+    length, width = rng.uniform(3, 12, v), rng.uniform(1.5, 2.6, v)
+    ptr, index = np.array([0, v]), np.arange(v)
+    sensor = rng.uniform(-40, 40, (400, 2))
+    ang = rng.uniform(-np.pi, np.pi, 400)
+    target = sensor + rng.uniform(5, 50, 400)[:, None] * np.stack([np.cos(ang), np.sin(ang)], 1)
+    # grazes: along vehicle 0's long edge, and ending on its corner
+    c, h, hl, hw = center[0], heading[0], length[0] / 2, width[0] / 2
+    ax, ay = np.array([np.cos(h), np.sin(h)]), np.array([-np.sin(h), np.cos(h)])
+    sensor[:2] = [c + hw * ay - 3 * hl * ax, c + 5 * ay + 5 * ax]
+    target[:2] = [c + hw * ay + 3 * hl * ax, c + hl * ax + hw * ay]
+    group = np.zeros(400, dtype=int)
+    excl = np.full((400, 1), -1)
+    got = leg_blocked(sensor, target, group, center_xy=center, heading_rad=heading, length_m=length,
+                      width_m=width, group_ptr=ptr, group_index=index, exclude=excl)
+    want = segments_cross_boxes(sensor[:, None], target[:, None], center[None], heading[None], length[None] / 2,
+                                width[None] / 2).any(1)
+    assert got.tolist() == want.tolist()
+    assert want[:2].all() and 0 < want.sum() < 400

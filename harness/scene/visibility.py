@@ -124,6 +124,12 @@ def leg_blocked(sensor_xy, target_xy, leg_group, *, center_xy, heading_rad, leng
     group_ptr = np.asarray(group_ptr, dtype=np.intp)
     group_index = np.asarray(group_index, dtype=np.intp)
     blocked = np.zeros(p, dtype=bool)
+    # A footprint can only touch a leg if its centre is within the leg's half length plus the
+    # footprint's half diagonal of the leg's midpoint: a cheap test that drops most pairs (the
+    # frame's vehicles reach far beyond the legs) before the slab test; the result is the same.
+    mid = 0.5 * (sensor_xy + target_xy)
+    half_leg = 0.5 * np.hypot(*(target_xy - sensor_xy).T)
+    half_diag = np.hypot(half_l, half_w)
     counts = (group_ptr[1:] - group_ptr[:-1])[leg_group] if p else np.zeros(0, np.intp)
     # Legs in chunks whose (leg, occluder) pairs stay under PAIR_CHUNK.
     ends = np.cumsum(counts)
@@ -137,6 +143,10 @@ def leg_blocked(sensor_xy, target_xy, leg_group, *, center_xy, heading_rad, leng
         first = group_ptr[leg_group[legs]]
         offs = np.arange(leg.size) - np.repeat(np.cumsum(n) - n, n)
         veh = group_index[np.repeat(first, n) + offs]
+        gap = center_xy[veh] - mid[leg]
+        reach = (half_leg[leg] + half_diag[veh]) * (1 + 1e-9) + 1e-9  # a margin for rounding: grazes count
+        near = gap[:, 0] ** 2 + gap[:, 1] ** 2 <= reach**2
+        leg, veh = leg[near], veh[near]
         keep = ~np.any(veh[:, None] == exclude[leg], axis=1)
         leg, veh = leg[keep], veh[keep]
         hit = segments_cross_boxes(sensor_xy[leg], target_xy[leg], center_xy[veh], heading_rad[veh],
