@@ -124,7 +124,8 @@ def test_leg_blocked_prefilter_changes_nothing_far_vehicles_and_grazes():
     center = rng.uniform(-150, 150, (v, 2))
     heading = rng.uniform(-np.pi, np.pi, v)
     length, width = rng.uniform(3, 12, v), rng.uniform(1.5, 2.6, v)
-    ptr, index = np.array([0, v]), np.arange(v)
+    # three groups (frames) of 100 vehicles each, the last one without legs
+    ptr, index = np.array([0, 100, 200, 300]), rng.permutation(v)
     sensor = rng.uniform(-40, 40, (400, 2))
     ang = rng.uniform(-np.pi, np.pi, 400)
     target = sensor + rng.uniform(5, 50, 400)[:, None] * np.stack([np.cos(ang), np.sin(ang)], 1)
@@ -133,11 +134,15 @@ def test_leg_blocked_prefilter_changes_nothing_far_vehicles_and_grazes():
     ax, ay = np.array([np.cos(h), np.sin(h)]), np.array([-np.sin(h), np.cos(h)])
     sensor[:2] = [c + hw * ay - 3 * hl * ax, c + 5 * ay + 5 * ax]
     target[:2] = [c + hw * ay + 3 * hl * ax, c + hl * ax + hw * ay]
-    group = np.zeros(400, dtype=int)
+    group = rng.integers(0, 2, 400)
+    group[:2] = np.flatnonzero(index == 0)[0] // 100  # the grazes' group holds vehicle 0 (group 0 here)
     excl = np.full((400, 1), -1)
     got = leg_blocked(sensor, target, group, center_xy=center, heading_rad=heading, length_m=length,
                       width_m=width, group_ptr=ptr, group_index=index, exclude=excl)
-    want = segments_cross_boxes(sensor[:, None], target[:, None], center[None], heading[None], length[None] / 2,
-                                width[None] / 2).any(1)
+    cross = segments_cross_boxes(sensor[:, None], target[:, None], center[None], heading[None], length[None] / 2,
+                                 width[None] / 2)  # (legs, vehicles), every pair
+    member = np.zeros((3, v), dtype=bool)
+    member[np.repeat(np.arange(3), 100), index] = True
+    want = (cross & member[group]).any(1)
     assert got.tolist() == want.tolist()
     assert want[:2].all() and 0 < want.sum() < 400
