@@ -226,8 +226,9 @@ class LocalizerConfig:
                                     "to both systems' data) or two_step (per-system estimates, "
                                     "association, fusion)", method=True)
     detection: Literal["known", "cfar"] = _f(
-        "known", "known: each system extracts the targets it has in view (the paper's oracle); cfar: "
-                 "each detects them (harness.localize.detect); coop is then two_step")
+        "cfar", "cfar: each system (and the joint direct fit) detects its targets at the false-alarm "
+                "rate pfa (harness.localize.detect); known: each extracts the targets it has in view "
+                "(the paper's oracle)")
     pfa: float = _f(1e-3, "cfar: probability that a noise-only frame gives a detection, per system",
                     gt=0, le=0.1)
     max_targets: int = _f(20, "cfar: most detections per frame and system", ge=1)

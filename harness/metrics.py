@@ -116,6 +116,8 @@ def gospa(est_xy, true_xy, *, c: float = DEFAULT_GOSPA_C_M, p: float = 2.0) -> G
     if not (np.isfinite(p) and p >= 1):
         raise ValueError(f"p must be >= 1, got {p}")
     F, kt = true.shape[:2]
+    if est.shape[1] == 0:  # no estimates in any frame: one empty (NaN) slot keeps the shapes
+        est = np.full((F, 1, 2), np.nan)
     ok_e = np.all(np.isfinite(est), axis=-1)
     ok_t = np.all(np.isfinite(true), axis=-1)
     d = np.sqrt(np.sum((true[:, :, None, :] - est[:, None, :, :]) ** 2, axis=-1))  # (F, Kt, Ke)

@@ -146,9 +146,12 @@ def test_localizer_section_builds_pipeline_options(tmp_path):
     from harness.localize.pipeline import LocalizerOptions
 
     sc = load_scenario(write(tmp_path, f"network: {GRID}\n"))
-    assert LocalizerOptions(**dataclasses.asdict(sc.localizer)) == LocalizerOptions()
+    # a scenario detects its targets; the pipeline function's default uses the counts it is given
+    assert LocalizerOptions(**dataclasses.asdict(sc.localizer)) == dataclasses.replace(LocalizerOptions(),
+                                                                                       detection="cfar")
     paper = load_scenario(write(tmp_path, f"network: {GRID}\nlocalizer: {{estimator: fft, grid: [256, 256], "
-                                          "association: exhaustive, fusion: amplitude, cooperative: two_step}\n", "p.yaml"))
+                                          "association: exhaustive, fusion: amplitude, cooperative: two_step, "
+                                          "detection: known}\n", "p.yaml"))
     from harness.localize.pipeline import PAPER_OPTIONS
     assert LocalizerOptions(**dataclasses.asdict(paper.localizer)) == PAPER_OPTIONS
 

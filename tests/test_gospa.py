@@ -61,6 +61,9 @@ def test_empty_sets():
     np.testing.assert_allclose(g.gospa_m, [2.0])
     g = gospa(np.empty((1, 0, 2)), np.empty((1, 0, 2)), c=2.0)
     assert g.gospa_m[0] == 0.0
+    g = gospa(np.empty((1, 0, 2)), truth, c=2.0)  # no estimate slot at all
+    assert g.missed[0] == 2 and g.false[0] == 0 and np.all(g.index == -1)
+    np.testing.assert_allclose(g.gospa_m, [2.0])
 
 
 def test_a_pair_beyond_the_cutoff_is_a_miss_and_a_false():

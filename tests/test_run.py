@@ -67,6 +67,8 @@ def test_outputs_complete(small_run):
 
 def test_targets_are_in_view(small_run):
     t = pd.read_csv(small_run / "run" / "targets.csv")
+    t = t[t.outcome != "false"]  # false estimates have no true target
+    assert len(t) > 10
     assert (t.range_m <= 50.0 + 1e-9).all() and (t.range_m >= 1.0).all()
     d = np.hypot(t.true_x_m - t.ego_x_m, t.true_y_m - t.ego_y_m)
     np.testing.assert_allclose(d, t.range_m, rtol=1e-7, atol=1e-5)  # CSV keeps 9 digits

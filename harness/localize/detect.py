@@ -212,7 +212,10 @@ def _check_lkc(lkc) -> np.ndarray:
     lkc = np.asarray(lkc, dtype=float)
     if lkc.ndim < 1 or lkc.shape[-1] != 3 or np.any(~np.isfinite(lkc)):
         raise ValueError(f"lkc must be finite with shape (..., 3), got {lkc.shape}")
-    return lkc
+    # A field that does not vary over the domain (e.g. a code whose power sits in one bin) is one
+    # chi-square variable: its maximum is its value at a point, L_0 = 1.
+    flat = np.all(lkc == 0, axis=-1, keepdims=True)
+    return np.where(flat, np.array([1.0, 0.0, 0.0]), lkc)
 
 
 def exceedance(eta, *, lkc, dof: int = 2, noise_dof=None, loss=None) -> np.ndarray:

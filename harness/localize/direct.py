@@ -483,20 +483,34 @@ def search_lkc(spectra, q, df, *, num_antennas: int, folds: int = 1, cells: tupl
 
 
 def search_threshold(pfa, spectra, q, df, *, num_antennas: int, grid: tuple[int, int], folds: int = 1) -> np.ndarray:
-    """Threshold of the combined statistic for :func:`direct_estimate`'s CFAR rule, per frame (F,).
+    """Thresholds of :func:`direct_estimate`'s CFAR rule, per frame: (F, S + 2).
 
     ``spectra`` the S + 1 systems' code spectra ((F or 1, L_s) each), ``q`` (F, S, 2) the
-    transmitters in the radar frame, ``df`` (S + 1,). The statistic is a sum of S + 1
-    chi-square fields of 2 degrees of freedom, each normalised by its own noise estimate
-    (modelled as one estimate from all systems' samples); the grid loss is that of the
+    transmitters in the radar frame, ``df`` (S + 1,). A candidate is a detection if the
+    combined statistic exceeds column 0 or any one system's part of it exceeds that system's
+    column (1 + s): a target that only one system sees is not diluted by the others' noise.
+    Each of the S + 2 tests gets ``pfa / (S + 2)`` (union bound).
+
+    The combined statistic is a sum of S + 1 chi-square fields of 2 degrees of freedom, each
+    normalised by its own noise estimate (modelled as one estimate from all systems'
+    samples), over the search of :func:`search_lkc`; its grid loss is that of the
     interpolated mono-static grid (:func:`detect.lattice_loss`), the search's range cells.
+    Each system's own part is bounded by the maximum of its field over its delay/DOA torus
+    (:func:`detect.search_threshold`).
     """
+    n_tests = len(spectra) + 1
+    p = pfa / n_tests
     lkc = search_lkc(spectra, q, df, num_antennas=num_antennas, folds=folds)
     w0 = np.abs(np.atleast_2d(spectra[0])) ** 2
     loss = detect.lattice_loss(w0, num_antennas, grid, interpolated=True)
     noise_dof = sum(num_antennas * np.atleast_2d(sp).shape[1] for sp in spectra)
-    eta = detect.threshold(pfa, lkc=lkc, dof=2 * len(spectra), noise_dof=noise_dof, loss=loss)
-    return np.broadcast_to(eta, (q.shape[0],))
+    out = np.empty((q.shape[0], n_tests))
+    out[:, 0] = detect.threshold(p, lkc=lkc, dof=2 * len(spectra), noise_dof=noise_dof, loss=loss)
+    for s, sp in enumerate(spectra):
+        w = np.abs(np.atleast_2d(sp)) ** 2
+        out[:, 1 + s] = detect.search_threshold(p, weights=w, num_antennas=num_antennas, grid=grid,
+                                                interpolated=True, noise_dof=num_antennas * w.shape[1])
+    return out
 
 
 def direct_estimate(
@@ -636,7 +650,7 @@ def direct_estimate(
     # one window (measured, S = 1, pfa 1e-2, 6,000 noise frames: 30 detections with one
     # window's threshold over three folds, 9 with three windows'; 94 / 20,000 with one fold).
     eta = (search_threshold(pfa, spectra, q, df, num_antennas=N, grid=(m_tau, m_theta)) if cfar
-           else np.full(F, np.nan))
+           else np.full((F, n_sys + 1), np.nan))
     r = np.zeros((F, K))
     u = np.zeros((F, K))
     amp = np.zeros((F, n_sys, K), dtype=complex)
@@ -723,8 +737,8 @@ def _residual_powers(joint, ys, r, u, amp, off):
 def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, max_iterations, pose=None, eta=None):
     """Successive detection in the position domain and joint re-fits, one block of frames.
 
-    With ``eta`` (F,), the CFAR threshold of the combined statistic (:func:`search_threshold`),
-    each frame stops at the first candidate whose statistic is not above it, after at most K
+    With ``eta`` (F, S + 2), the CFAR thresholds (:func:`search_threshold`),
+    each frame stops at the first candidate that passes none of the tests, after at most K
     detections; without, every frame extracts K. Returns r, u (F, K) (NaN beyond a frame's
     count), amplitudes (F, S + 1, K) (0 beyond), each system's noise estimate (F, S + 1) and
     the counts (F,).
@@ -809,7 +823,8 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
         stat = np.take_along_axis(stats, j, 1)[:, 0]
         ak = np.take_along_axis(gc, j[:, None], 2)[:, :, 0] / norms[act]
         if eta is not None:
-            hit = stat > eta[act]
+            part = np.abs(ak) ** 2 * norms[act] / noise  # each system's share of the statistic
+            hit = (stat > eta[act, 0]) | np.any(part > eta[act, 1:], axis=1)
             if not hit.all():
                 last_fit(act[~hit], k)
                 keep = np.flatnonzero(hit)

@@ -82,7 +82,7 @@ class LocalizerOptions:
 
 #: The paper's method: on-grid FFT at 256 x 256, exhaustive association, eq. (29) fusion.
 PAPER_OPTIONS = LocalizerOptions(estimator="fft", grid=(256, 256), association="exhaustive", fusion="amplitude",
-                                 cooperative="two_step")
+                                 cooperative="two_step", detection="known")
 
 
 @dataclass(frozen=True)
