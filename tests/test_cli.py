@@ -126,7 +126,7 @@ def test_bench_tiny_run_writes_records(tmp_path, capsys):
     out, csv, png = tmp_path / "bench.json", tmp_path / "bench.csv", tmp_path / "plots" / "scaling.png"
     argv = ["bench", "--k", "1", "4", "6", "--frames", "6", "--frames-min", "3", "--frames-single", "2",
             "--frames-paper", "2", "--repeats", "2", "--max-seconds", "1e-6", "--json", str(out), "--csv", str(csv),
-            "--plot", str(png)]
+            "--plot", str(png), "--detection", "known"]
     assert main(argv) == 0
     import json
 
