@@ -17,7 +17,7 @@ import contextlib
 import signal
 import threading
 
-__all__ = ["Interrupted", "handling_signals", "check", "deferred", "exit_status", "signal_name"]
+__all__ = ["Interrupted", "handling_signals", "check", "deferred", "masked_for_children", "exit_status", "signal_name"]
 
 SIGNALS = (signal.SIGINT, signal.SIGTERM)
 _received: list[int] = []
@@ -75,6 +75,24 @@ def check() -> None:
     """Raise :class:`Interrupted` if a signal arrived whose exception was lost on the way."""
     if _received:
         raise Interrupted(_received[0])
+
+
+@contextlib.contextmanager
+def masked_for_children():
+    """Block SIGINT and SIGTERM in the calling thread for the block: processes it starts inherit the mask.
+
+    A spawned worker is a new interpreter, which raises KeyboardInterrupt on a Ctrl-C to the
+    process group until its initializer ignores SIGINT; started with the signals blocked, it
+    keeps a Ctrl-C pending until then (:func:`harness.localize.parallel._init_worker`). The
+    parent loses nothing: its handlers still run (CPython runs them in the main thread
+    whichever thread the kernel delivers to), and a signal pending in this thread is
+    delivered when the block ends.
+    """
+    old = signal.pthread_sigmask(signal.SIG_BLOCK, SIGNALS)
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, old)
 
 
 @contextlib.contextmanager

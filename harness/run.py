@@ -272,7 +272,9 @@ def start_frames(batch: FrameBatch, *, scenario: Scenario, options: LocalizerOpt
             # A pool spawns its workers in its first submits: a signal there would leave a half-
             # started worker the pool does not know (not killed; it fails on its own, printing
             # "EOFError: Ran out of input"), so it waits until the tasks are all submitted.
-            with interrupts.deferred():
+            # Workers start with the signals masked, so a Ctrl-C to the group during their
+            # start-up is theirs to ignore, not a traceback.
+            with interrupts.deferred(), interrupts.masked_for_children():
                 results = [executor.submit(partial(estimate_task, fixed), (*arrays, k)) if kind == "est"
                            else executor.submit(partial(direct_task, fixed_direct), (*arrays, k))
                            for kind, _, _, k, arrays in tasks]

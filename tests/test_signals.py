@@ -136,7 +136,12 @@ def check(rec: dict) -> None:
 @pytest.mark.slow
 def test_signals_during_runs_stop_them_and_leave_the_folder_as_it_was(tmp_path):
     (tmp_path / "small.yaml").write_text(SMALL)
-    for rec in trials(tmp_path / "small.yaml", tmp_path, 5, report=lambda r: None):
+    recs = trials(tmp_path / "small.yaml", tmp_path, 6, report=lambda r: None)
+    # a trial the run outpaced (the reference run was timed on a busier machine) interrupted
+    # nothing: it is not a failure, but most must land
+    landed = [r for r in recs if not r["finished_first"]]
+    assert len(landed) >= 4, recs
+    for rec in landed:
         check(rec)
 
 

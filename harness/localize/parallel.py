@@ -62,6 +62,9 @@ def _init_worker() -> None:
     # Ctrl-C is the parent's to handle: it cancels the queue and shuts the pool down, where
     # workers of their own would die mid-task, each with a traceback.
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    # started with SIGINT and SIGTERM blocked (harness.interrupts.masked_for_children): a
+    # pending Ctrl-C is discarded now that it is ignored, a SIGTERM ends the worker
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, (signal.SIGINT, signal.SIGTERM))
     # One BLAS thread per worker for its whole life: the workers already fill the cores,
     # and OpenBLAS's own threads would spin against them. The variables reach BLAS
     # libraries loaded from now on (scipy's, say); threadpoolctl those loaded already (by
