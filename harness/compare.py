@@ -81,6 +81,8 @@ def run_table(runs: Sequence[Path]) -> tuple[pd.DataFrame, dict[str, list]]:
             m = json.loads((r / "manifest.json").read_text())
         except json.JSONDecodeError as exc:
             raise UserError(f"{r / 'manifest.json'}: not JSON ({exc.msg}, line {exc.lineno})") from None
+        if not isinstance(m, dict) or not isinstance(m.get("scenario", {}), dict):
+            raise UserError(f"{r / 'manifest.json'}: scenario: expected a JSON object holding a 'scenario' object")
         scen = m.get("scenario", {})
         flat = flatten(scen)
         fields[str(r)] = flat

@@ -17,26 +17,57 @@ from harness.errors import UserError
 __all__ = ["add_view_commands"]
 
 
-def _run_dir(path: str, *, option: str = "RUN_DIR") -> Path:
-    """A complete run folder (its manifest is written last), else a one-line UserError."""
+#: Columns each viewing command reads, by table (every run writes them all): checked from the
+#: tables' headers before anything is drawn, so a damaged table is one line, not a traceback.
+_NEEDS = {
+    "replot": {"targets": ("time_s", "ego_id", "method", "err_m", "range_m"),
+               "frames": ("time_s", "ego_id", "num_targets")},
+    "show": {"targets": ("time_s", "ego_id", "method", "err_m", "true_x_m", "true_y_m", "est_x_m", "est_y_m"),
+             "frames": ("time_s", "ego_id")},
+}
+
+
+def _run_dir(path: str, *, option: str = "RUN_DIR", command: str | None = None) -> Path:
+    """A complete run folder (its manifest is written last), else a one-line UserError.
+
+    ``command`` (``replot``, ``show``): also check that the run's tables have the columns it reads.
+    """
+    from harness.io.tables import table_columns, table_path
+
     p = Path(path)
     if not p.is_dir():
         raise UserError(f"{option}: no such folder: {p}")
     if not (p / "manifest.json").is_file():
         raise UserError(f"{p}: manifest.json missing (not a run folder, or the run did not finish)")
     try:
-        json.loads((p / "manifest.json").read_text())
+        manifest = json.loads((p / "manifest.json").read_text())
     except json.JSONDecodeError as exc:
         raise UserError(f"{p / 'manifest.json'}: not JSON ({exc.msg}, line {exc.lineno})") from None
+    except UnicodeDecodeError:
+        raise UserError(f"{p / 'manifest.json'}: not UTF-8 text") from None
+    if not isinstance(manifest, dict) or not isinstance(manifest.get("scenario"), dict):
+        raise UserError(f"{p / 'manifest.json'}: scenario: expected a JSON object holding a 'scenario' object, got "
+                        f"{type(manifest.get('scenario') if isinstance(manifest, dict) else manifest).__name__}")
     if not any((p / f"targets{ext}").is_file() for ext in (".csv", ".parquet")):
         raise UserError(f"{p}: neither targets.csv nor targets.parquet")
+    for name, cols in _NEEDS.get(command, {}).items():
+        try:
+            have = set(table_columns(p, name))
+        except FileNotFoundError:
+            raise UserError(f"{p}: neither {name}.csv nor {name}.parquet") from None
+        except (ValueError, OSError) as exc:  # pandas / pyarrow parser errors, bad bytes: a damaged file
+            raise UserError(f"{table_path(p, name)}: not a readable table ({type(exc).__name__})") from None
+        missing = [c for c in cols if c not in have]
+        if missing:
+            raise UserError(f"{table_path(p, name)}: {missing[0]}: column missing (harness {command} reads "
+                            f"{', '.join(cols)})")
     return p
 
 
 def _cmd_replot(args: argparse.Namespace) -> int:
     from harness.figures import write_run_figures
 
-    run_dir = _run_dir(args.run_dir)
+    run_dir = _run_dir(args.run_dir, command="replot")
     manifest = json.loads((run_dir / "manifest.json").read_text())
     bin_s = args.time_bin if args.time_bin is not None else float(manifest.get("time_bin_s", 10.0))
     if not bin_s > 0:
@@ -55,7 +86,10 @@ def _cmd_show(args: argparse.Namespace) -> int:
 
     from harness.show import animate, animation_writer, load_run, pick_frame, show_frame
 
-    _run_dir(args.run_dir)
+    _run_dir(args.run_dir, command="show")
+    for option, values in (("--time", [args.time]), ("--animate", args.animate or []), ("--fps", [args.fps])):
+        if any(v is not None and not np.isfinite(v) for v in values):
+            raise UserError(f"{option}: must be finite, got {' '.join(f'{v:g}' for v in values)}")
     if args.animate is not None and args.time is not None:
         raise UserError("--animate START END and --time exclude each other")
     if not args.fps > 0:

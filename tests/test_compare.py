@@ -102,6 +102,15 @@ def test_compare_cli_errors(tmp_path, rng, capsys):
     assert main(["compare", str(tmp_path / "nowhere"), "--out", str(tmp_path / "o")]) == 2
     assert "no such folder" in capsys.readouterr().err
     assert not (tmp_path / "o").exists()
+    one = next((tmp_path / "b").rglob("manifest.json"))
+    keep = one.read_text()
+    for text in ("[]", '{"scenario": 5}'):
+        one.write_text(text)
+        assert main(["compare", str(tmp_path / "b"), "--out", str(tmp_path / "o")]) == 2
+        err = capsys.readouterr().err.strip().splitlines()
+        assert len(err) == 1 and "manifest.json: scenario: expected a JSON object" in err[0], err
+    one.write_text(keep)
+    assert not (tmp_path / "o").exists()
     assert main(["compare", str(tmp_path / "b"), "--out", str(tmp_path / "o")]) == 0
     out = capsys.readouterr().out
     assert "9 runs, grouped by demand.period_s" in out

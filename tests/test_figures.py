@@ -148,3 +148,18 @@ def test_replot_cli(tmp_path, rng, capsys):
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "manifest.json missing" in err[0]
     assert not list((tmp_path / "half").iterdir())  # nothing written
+    # damaged tables and manifests: one line naming the file and the key, not a traceback
+    run = tmp_path / "run"
+    before = {p.name: p.stat().st_mtime_ns for p in run.iterdir()}
+    for name, text, needle in (("targets.csv", "time_s,ego\n1,", "targets.csv: ego_id: column missing"),
+                               ("targets.csv", b"\xff\xfe\x00junk", "targets.csv: not a readable table"),
+                               ("frames.csv", "time_s\n1\n", "frames.csv: ego_id: column missing"),
+                               ("manifest.json", '{"scenario": [1]}', "manifest.json: scenario: expected")):
+        keep = (run / name).read_bytes()
+        (run / name).write_bytes(text if isinstance(text, bytes) else text.encode())
+        assert main(["replot", str(run)]) == 2
+        err = capsys.readouterr().err.strip().splitlines()
+        assert len(err) == 1 and needle in err[0], (name, err)
+        (run / name).write_bytes(keep)
+        before[name] = (run / name).stat().st_mtime_ns
+    assert {p.name: p.stat().st_mtime_ns for p in run.iterdir()} == before  # no figure redrawn

@@ -119,3 +119,27 @@ def test_show_cli_checks_before_writing(tmp_path, capsys):
     (run / "vehicles.npz").unlink()
     assert main(["show", str(run)]) == 2
     assert "vehicles.npz missing" in capsys.readouterr().err
+
+
+def test_show_cli_refuses_non_finite_options_and_damaged_runs(tmp_path, capsys):
+    from harness.cli import main
+
+    run = fake_run(tmp_path / "run")
+    targets, manifest = (run / "targets.csv").read_text(), (run / "manifest.json").read_text()
+    cases = [(["--time", "nan"], None, "--time: must be finite, got nan"),  # picked a frame and drew it
+             (["--animate", "0", "inf"], None, "--animate: must be finite"),
+             (["--animate", "9", "11", "--fps", "inf"], None, "--fps: must be finite"),
+             (["--time", "10"], ("manifest.json", "[]"), "manifest.json: scenario: expected a JSON object"),
+             (["--time", "10"], ("manifest.json", '{"scenario": 5}'), "got int"),
+             (["--time", "10"], ("targets.csv", "time_s,ego\n1,a\n"), "targets.csv: ego_id: column missing"),
+             (["--time", "10"], ("targets.csv", ""), "targets.csv: not a readable table (EmptyDataError)")]
+    for argv, damage, needle in cases:
+        (run / "targets.csv").write_text(targets)
+        (run / "manifest.json").write_text(manifest)
+        if damage:
+            (run / damage[0]).write_text(damage[1])
+        out = str(tmp_path / ("a.gif" if "--animate" in argv else "f.png"))
+        assert main(["show", str(run), *argv, "--out", out]) == 2, argv
+        err = capsys.readouterr().err.strip().splitlines()
+        assert len(err) == 1 and needle in err[0], (argv, damage, err)
+    assert not (run / "show").exists() and not list(tmp_path.glob("[af].*"))
