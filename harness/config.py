@@ -487,6 +487,11 @@ SUMO_VEHICLE_CLASSES = (
 #: in single precision (max 3.4e38), and the grid adds up to (N L)^2 on top.
 MAX_SAMPLE_POWER = 1e30
 
+#: Most random trips a scenario may ask randomTrips.py for: it writes every trip before SUMO
+#: starts (10^5 trips on the spider network: 13 s, 85 MB of memory, 17 MB of files; 10^6: 115 s,
+#: 460 MB, 175 MB; 10^9, a duration of 1e9 s, filled 2.4 GB of memory in 6 s).
+MAX_RANDOM_TRIPS = 1_000_000
+
 
 def _check_link_budget(sc: Scenario) -> None:
     """The strongest target the link budget allows must fit the single-precision search."""
@@ -532,6 +537,12 @@ def _check_cross(sc: Scenario) -> None:
     end = sim.duration_s if d.end_s is None else d.end_s
     if d.kind == "random_trips" and d.begin_s >= end:
         raise _Invalid("demand.begin_s", f"must be < end_s = {end:g}, got {d.begin_s:g}")
+    if d.kind == "random_trips" and (end - d.begin_s) / d.period_s > MAX_RANDOM_TRIPS:
+        raise _Invalid("demand.period_s", f"{(end - d.begin_s) / d.period_s:.3g} random trips ((end_s - begin_s) / "
+                                          f"period_s = ({end:g} - {d.begin_s:g}) / {d.period_s:g}) are more than "
+                                          f"{MAX_RANDOM_TRIPS:,} (randomTrips.py writes them all before SUMO "
+                                          f"starts); raise period_s, shorten the demand window, or give route "
+                                          f"files (demand.kind: routes)")
     if d.vehicle_class not in SUMO_VEHICLE_CLASSES:
         raise _Invalid("demand.vehicle_class", f"unknown SUMO vehicle class {d.vehicle_class!r}; known: "
                                                f"{', '.join(SUMO_VEHICLE_CLASSES)}")

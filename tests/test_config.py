@@ -113,6 +113,10 @@ def test_overrides(tmp_path):
     ("pose:\n  position_std_m: -0.1\n", "pose.position_std_m: must be in [0, 100], got -0.1"),
     ("pose:\n  heading_std_deg: 200\n", "pose.heading_std_deg: must be in [0, 180], got 200.0"),
     ("pose:\n  clock_std_ns: .nan\n", "pose.clock_std_ns: must be finite, got nan"),
+    # randomTrips.py would write them all before SUMO starts (1e9 s: 2.4 GB of memory in 6 s)
+    ("simulation:\n  duration_s: 1e9\n", "demand.period_s: 1e+09 random trips ((end_s - begin_s) / period_s = "
+                                         "(1e+09 - 0) / 1) are more than 1,000,000"),
+    ("demand:\n  period_s: 1e-6\n", "demand.period_s: 3e+08 random trips"),
 ])
 def test_one_line_errors(tmp_path, body, message):
     expect_error(write(tmp_path, f"network: {GRID}\n{body}"), message)
