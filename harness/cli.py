@@ -46,6 +46,14 @@ def _grid(parser: argparse.ArgumentParser) -> None:
     )
 
 
+def _check_grid(grid) -> None:
+    """A ``--grid`` of at most :data:`harness.config.MAX_GRID_CELLS` cells, else a one-line UserError."""
+    from harness.config import grid_cells_problem
+
+    if grid is not None and grid_cells_problem(grid):
+        raise UserError(f"--grid {grid[0]} {grid[1]}: {grid_cells_problem(grid)}")
+
+
 _WORKERS_HELP = ("processes working at once, >= 1; 1: no extra process ({what}; default: one per CPU)")
 
 
@@ -168,6 +176,7 @@ def _cmd_paper(args: argparse.Namespace) -> int:
     from harness.paper import run_paper
     from harness.preflight import check_output_dir
 
+    _check_grid(args.grid)
     check_output_dir(args.out)
     run_paper(out=Path(args.out), trials=args.trials, snr_r_db=args.snr_r, grid=tuple(args.grid), seed=args.seed)
     return 0
@@ -177,6 +186,7 @@ def _cmd_localize(args: argparse.Namespace) -> int:
     from harness.offline import localize_files
     from harness.localize.pipeline import LocalizerOptions
 
+    _check_grid(args.grid)
     try:
         options = LocalizerOptions(
             estimator=args.estimator, grid=None if args.grid is None else tuple(args.grid),

@@ -492,6 +492,20 @@ MAX_SAMPLE_POWER = 1e30
 #: 460 MB, 175 MB; 10^9, a duration of 1e9 s, filled 2.4 GB of memory in 6 s).
 MAX_RANDOM_TRIPS = 1_000_000
 
+#: Most cells of an FFT search grid (``localizer.grid``, ``--grid``): a frame's search holds a few
+#: arrays of 8 bytes a cell (32 MiB each at this size; the defaults are 128 x 32 and 256 x 256),
+#: and 10^6 x 10^6 asked numpy for 7.3 TiB at once.
+MAX_GRID_CELLS = 2 ** 22
+
+
+def grid_cells_problem(grid) -> str | None:
+    """Why an (M_tau, M_theta) grid is too large, or None (:data:`MAX_GRID_CELLS`)."""
+    cells = int(grid[0]) * int(grid[1])
+    if cells <= MAX_GRID_CELLS:
+        return None
+    return (f"{grid[0]} x {grid[1]} = {cells:,} cells is more than {MAX_GRID_CELLS:,} (a frame's search holds "
+            f"8 bytes a cell several times over); give a coarser grid, e.g. 4096 x 1024")
+
 
 def _check_link_budget(sc: Scenario) -> None:
     """The strongest target the link budget allows must fit the single-precision search."""
@@ -553,6 +567,8 @@ def _check_cross(sc: Scenario) -> None:
         raise _Invalid("localizer.grid", f"must be at least (code_length, num_antennas) = "
                                          f"({sc.radar.code_length}, {sc.radar.num_antennas}), "
                                          f"got {list(grid)}")
+    if grid is not None and grid_cells_problem(grid):
+        raise _Invalid("localizer.grid", grid_cells_problem(grid))
     if not sc.network.file:
         raise _Invalid("network.file", "required: name the SUMO network")
     if sc.name and (sc.name in (".", "..") or sc.name.startswith(".") or "/" in sc.name or "\\" in sc.name

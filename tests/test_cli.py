@@ -118,6 +118,16 @@ def test_paper_small_run(tmp_path):
 def test_paper_bad_grid(tmp_path, capsys):
     assert main(["paper", "--grid", "10", "10", "--out", str(tmp_path / "p")]) == 2
     assert "--grid" in capsys.readouterr().err
+
+
+def test_huge_grid_is_one_line_before_any_work(tmp_path, capsys, obs_file):
+    # 10^6 x 10^6 was a numpy MemoryError traceback (7.3 TiB) in localize and paper
+    for argv in (["paper", "--out", str(tmp_path / "p")], ["localize", str(obs_file), "--out", str(tmp_path / "o.csv")]):
+        assert main([*argv, "--grid", "1000000", "1000000"]) == 2
+        err = capsys.readouterr().err.strip().splitlines()
+        assert len(err) == 1 and "--grid 1000000 1000000: 1000000 x 1000000 = 1,000,000,000,000 cells is more than " \
+            "4,194,304" in err[0], err
+    assert not (tmp_path / "p").exists() and not (tmp_path / "o.csv").exists()
     assert not (tmp_path / "p" / "fig2.png").exists()
 
 

@@ -117,6 +117,8 @@ def test_overrides(tmp_path):
     ("simulation:\n  duration_s: 1e9\n", "demand.period_s: 1e+09 random trips ((end_s - begin_s) / period_s = "
                                          "(1e+09 - 0) / 1) are more than 1,000,000"),
     ("demand:\n  period_s: 1e-6\n", "demand.period_s: 3e+08 random trips"),
+    ("localizer:\n  grid: [100000, 100000]\n",
+     "localizer.grid: 100000 x 100000 = 10,000,000,000 cells is more than 4,194,304"),
 ])
 def test_one_line_errors(tmp_path, body, message):
     expect_error(write(tmp_path, f"network: {GRID}\n{body}"), message)
