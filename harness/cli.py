@@ -54,7 +54,9 @@ def _check_grid(grid) -> None:
         raise UserError(f"--grid {grid[0]} {grid[1]}: {grid_cells_problem(grid)}")
 
 
-_WORKERS_HELP = ("processes working at once, >= 1; 1: no extra process ({what}; default: one per CPU)")
+#: Most processes ``--workers`` may ask for.
+MAX_WORKERS = 256
+_WORKERS_HELP = ("processes working at once, 1 to " + str(MAX_WORKERS) + "; 1: no extra process ({what}; default: one per CPU)")
 
 
 def default_scenario() -> Path:
@@ -241,6 +243,9 @@ def build_parser() -> argparse.ArgumentParser:
     from harness.preflight import number
 
     pos_int, count = number(int, ge=1), number(int, ge=0)
+    # each worker is a process holding numpy, scipy and its blocks (100-200 MB): more than
+    # this is a typo, not a machine
+    workers = number(int, ge=1, le=MAX_WORKERS)
     parser = _Parser(prog="harness", description=__doc__)
     parser.add_argument("--version", action="version", version=f"%(prog)s {_version()}")
     sub = parser.add_subparsers(dest="command", required=True)
@@ -253,7 +258,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--time-bin", type=number(float, gt=0), default=10.0,
                    help="timeseries.csv bin width in s (default 10)")
     p.add_argument("--quiet", action="store_true", help="no progress bar, no report of where the time went")
-    p.add_argument("--workers", type=pos_int, default=None,
+    p.add_argument("--workers", type=workers, default=None,
                    help=_WORKERS_HELP.format(what="localize in the SUMO process"))
     p.add_argument("--format", choices=("csv", "parquet", "both"), default="csv",
                    help="files of the per-target and per-frame tables (default csv; parquet needs pyarrow)")
@@ -270,7 +275,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--set", action="append", metavar="KEY=VALUE",
                    help="override a scenario field; a YAML list sweeps it, e.g. pairing.comm_range_m=[50,100] "
                         "(repeatable)")
-    p.add_argument("--workers", type=pos_int, default=None,
+    p.add_argument("--workers", type=workers, default=None,
                    help=_WORKERS_HELP.format(what="one run at a time") + "; runs at a time: local processes "
                         "or LocalCluster workers")
     p.add_argument("--max-runs", type=pos_int, default=MAX_RUNS,
@@ -339,7 +344,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--repeats", type=pos_int, default=5, help="timings per measurement, median kept (default 5)")
     p.add_argument("--snr-r", type=number(float), default=20.0, metavar="DB", help="mono-static SNR in dB (default 20)")
     p.add_argument("--seed", type=count, default=0, help="root random seed (default 0)")
-    p.add_argument("--workers", type=pos_int, default=None,
+    p.add_argument("--workers", type=workers, default=None,
                    help=_WORKERS_HELP.format(what="the batched localizers in this process"))
     p.add_argument("--json", default=None, metavar="FILE", help="write the table as a JSON list of records")
     p.add_argument("--csv", default=None, metavar="FILE", help="write the table as CSV")

@@ -235,6 +235,12 @@ def test_workers_means_the_same_in_every_command(tiny, tmp_path, capsys):
         err = refused([*cmd, "--workers", "0", "--out" if cmd[0] != "bench" else "--json", tmp_path / "o"],
                       tmp_path, capsys, "argument --workers: must be >= 1, got 0")
         assert err
+        # a typo for thousands of processes is refused before any start (each holds 100-200 MB)
+        from harness.cli import MAX_WORKERS
+
+        assert parser.parse_args([*cmd, "--workers", str(MAX_WORKERS)]).workers == MAX_WORKERS
+        refused([*cmd, "--workers", "100000", "--out" if cmd[0] != "bench" else "--json", tmp_path / "o"],
+                tmp_path, capsys, f"argument --workers: must be <= {MAX_WORKERS}, got 100000")
     # run_scenario: 1 (and 0) localize in the SUMO process, no pool
     import harness.run
 
