@@ -339,6 +339,24 @@ def _groups(*keys):
     return [(tuple(int(v) for v in u), np.flatnonzero(inv == i)) for i, u in enumerate(uniq)]
 
 
+def _read_in_windows(batch: FrameBatch, radar, d_mono, d_bi, th_bi):
+    """Move the estimated delays (in place) into each system's delay window; the reported geometry.
+
+    Estimates are read in each system's delay window (harness.scene.folding): no wrap to 0 m.
+    The localizer knows only the reported geometry (harness.scene.pose). ``th_bi`` may hold NaN
+    beyond a frame's detections. Returns the reported ego position, heading and cooperator
+    position (the ego's where there is none).
+    """
+    period = radar.code_length / radar.bandwidth_hz
+    ego_rep, head_rep = batch.reported_ego_xy_m, batch.reported_ego_heading_rad
+    coop_seen = np.where(np.isfinite(batch.reported_coop_xy_m), batch.reported_coop_xy_m, ego_rep)
+    d_mono[:] = fold_delay(d_mono, window_start_mono_s(radar.min_range_m, radar.bandwidth_hz), period)
+    b_rel = world_to_radar(coop_seen[:, None], ego_rep, head_rep)[:, 0]
+    d_bi[:] = fold_delay(d_bi, window_start_bi_s(np.nan_to_num(th_bi), b_rel, min_range_m=radar.min_range_m,
+                                                 bandwidth_hz=radar.bandwidth_hz), period)
+    return ego_rep, head_rep, coop_seen
+
+
 def finish_frames(job: _Job, *, scenario: Scenario, options: LocalizerOptions, profile: _Profile):
     """Second half of :func:`localize_frames`: collect the estimates, associate, fuse, tabulate.
 
@@ -363,18 +381,7 @@ def finish_frames(job: _Job, *, scenario: Scenario, options: LocalizerOptions, p
             _, d, th, a, nv = est[name]
             d[idx, :k], th[idx, :k], a[idx, :k], nv[idx] = e.delay_s, e.doa_rad, e.amplitude, e.noise_var
     pose_unc = PoseUncertainty.from_config(scenario.pose)
-    # Estimates are read in each system's delay window (harness.scene.folding): no wrap to 0 m.
-    radar = scenario.radar
-    period = radar.code_length / radar.bandwidth_hz
-    d_mono = est["mono"][1]
-    d_mono[:] = fold_delay(d_mono, window_start_mono_s(radar.min_range_m, bw), period)
-    _, d_bi, th_bi, _, _ = est["bi"]
-    # The localizer knows only the reported geometry (harness.scene.pose).
-    ego_rep, head_rep = batch.reported_ego_xy_m, batch.reported_ego_heading_rad
-    coop_seen = np.where(np.isfinite(batch.reported_coop_xy_m), batch.reported_coop_xy_m, ego_rep)
-    b_rel = world_to_radar(coop_seen[:, None], ego_rep, head_rep)[:, 0]
-    d_bi[:] = fold_delay(d_bi, window_start_bi_s(th_bi, b_rel, min_range_m=radar.min_range_m, bandwidth_hz=bw),
-                         period)
+    ego_rep, head_rep, coop_seen = _read_in_windows(batch, scenario.radar, est["mono"][1], est["bi"][1], est["bi"][2])
 
     pieces = []  # (frame index, method index, slot, est_xy, err)
     sets = []  # (frame indices, method index, estimates, truth) for gospa.csv
@@ -518,17 +525,8 @@ def _finish_detected(job: _Job, *, scenario: Scenario, options: LocalizerOptions
                 continue
             d, th, a, nv, cnt = arrays[name]
             d[idx], th[idx], a[idx], nv[idx], cnt[idx] = e.delay_s, e.doa_rad, e.amplitude, e.noise_var, e.count
-        # Estimates are read in each system's delay window (harness.scene.folding): no wrap to 0 m.
-        radar = scenario.radar
-        period = radar.code_length / radar.bandwidth_hz
-        # The localizer knows only the reported geometry (harness.scene.pose).
-        ego_rep, head_rep = batch.reported_ego_xy_m, batch.reported_ego_heading_rad
-        coop_seen = np.where(np.isfinite(batch.reported_coop_xy_m), batch.reported_coop_xy_m, ego_rep)
-        d_mono, d_bi, th_bi = arrays["mono"][0], arrays["bi"][0], arrays["bi"][1]
-        d_mono[:] = fold_delay(d_mono, window_start_mono_s(radar.min_range_m, bw), period)
-        b_rel = world_to_radar(coop_seen[:, None], ego_rep, head_rep)[:, 0]
-        d_bi[:] = fold_delay(d_bi, window_start_bi_s(np.nan_to_num(th_bi), b_rel, min_range_m=radar.min_range_m,
-                                                     bandwidth_hz=bw), period)
+        ego_rep, head_rep, coop_seen = _read_in_windows(batch, scenario.radar, arrays["mono"][0], arrays["bi"][0],
+                                                        arrays["bi"][1])
         est = {name: Estimates(d, th, a, nv, count=cnt) for name, (d, th, a, nv, cnt) in arrays.items()}
         has_coop = batch.coop_id != ""
         loc = combine_detected(

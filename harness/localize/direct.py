@@ -56,7 +56,7 @@ import scipy.fft
 from harness.localize import detect
 from harness.localize.detect import DEFAULT_PFA
 from harness.localize.estimate import (DEFAULT_GRID, DEFAULT_MAX_TARGETS, GRID_CELLS, _Model, _peak_offsets, _power,
-                                       block_frames)
+                                       block_frames, detection_count)
 from harness.localize.parallel import peak_rss_mb
 from harness.localize.geometry import radar_to_world, world_to_radar
 from harness.radar.signal import cis_powers, weighted_grams
@@ -482,7 +482,7 @@ def search_lkc(spectra, q, df, *, num_antennas: int, folds: int = 1, cells: tupl
     return out
 
 
-def search_threshold(pfa, spectra, q, df, *, num_antennas: int, grid: tuple[int, int], folds: int = 1) -> np.ndarray:
+def search_threshold(pfa, spectra, q, df, *, num_antennas: int, grid: tuple[int, int]) -> np.ndarray:
     """Thresholds of :func:`direct_estimate`'s CFAR rule, per frame: (F, S + 2).
 
     ``spectra`` the S + 1 systems' code spectra ((F or 1, L_s) each), ``q`` (F, S, 2) the
@@ -500,7 +500,7 @@ def search_threshold(pfa, spectra, q, df, *, num_antennas: int, grid: tuple[int,
     """
     n_tests = len(spectra) + 1
     p = pfa / n_tests
-    lkc = search_lkc(spectra, q, df, num_antennas=num_antennas, folds=folds)
+    lkc = search_lkc(spectra, q, df, num_antennas=num_antennas)  # one window for any folds (direct_estimate)
     w0 = np.abs(np.atleast_2d(spectra[0])) ** 2
     loss = detect.lattice_loss(w0, num_antennas, grid, interpolated=True)
     noise_dof = sum(num_antennas * np.atleast_2d(sp).shape[1] for sp in spectra)
@@ -615,19 +615,7 @@ def direct_estimate(
                          f"got {coop.shape}")
     coop = np.broadcast_to(coop, (F, n_sys - 1, 2))
     broadside = np.broadcast_to(np.asarray(broadside_rad, dtype=float), (F,))
-    if detection not in ("known", "cfar"):
-        raise ValueError(f"detection must be 'known' or 'cfar', got {detection!r}")
-    cfar = detection == "cfar"
-    if cfar:
-        if int(max_targets) != max_targets or max_targets < 1:
-            raise ValueError(f"max_targets must be a positive integer, got {max_targets}")
-        if not 0 < pfa <= 0.1:
-            raise ValueError(f"pfa must be in (0, 0.1], got {pfa}")
-        K = int(max_targets)
-    else:
-        if num_targets is None or int(num_targets) != num_targets or num_targets < 0:
-            raise ValueError(f"num_targets must be a non-negative integer, got {num_targets}")
-        K = int(num_targets)
+    cfar, K = detection_count(detection, num_targets=num_targets, pfa=pfa, max_targets=max_targets)
     if pose is not None and not isinstance(pose, PoseUncertainty):
         raise TypeError(f"pose must be a PoseUncertainty or None, got {type(pose).__name__}")
     m_tau, m_theta = DEFAULT_GRID["nomp"] if grid is None else (int(grid[0]), int(grid[1]))

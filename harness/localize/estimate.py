@@ -464,6 +464,22 @@ def _power(x) -> np.ndarray:
     return np.einsum("fi,fi->f", v, v)
 
 
+def detection_count(detection, *, num_targets, pfa, max_targets) -> tuple[bool, int]:
+    """Check an estimator's detection options; returns (whether it is ``"cfar"``, K to extract or cap at)."""
+    if detection not in DETECTIONS:
+        raise ValueError(f"detection must be one of {DETECTIONS}, got {detection!r}")
+    cfar = detection == "cfar"
+    if cfar:
+        if int(max_targets) != max_targets or max_targets < 1:
+            raise ValueError(f"max_targets must be a positive integer, got {max_targets}")
+        if not 0 < pfa <= 0.1:
+            raise ValueError(f"pfa must be in (0, 0.1], got {pfa}")
+        return True, int(max_targets)
+    if num_targets is None or int(num_targets) != num_targets or num_targets < 0:
+        raise ValueError(f"num_targets must be a non-negative integer, got {num_targets}")
+    return False, int(num_targets)
+
+
 def estimate(
     y,
     code,
@@ -542,19 +558,7 @@ def estimate(
         raise ValueError(f"code must have shape ({L},) or ({F}, {L}) to match y {y.shape}, got {code.shape}")
     if method not in ESTIMATORS:
         raise ValueError(f"method must be one of {ESTIMATORS}, got {method!r}")
-    if detection not in DETECTIONS:
-        raise ValueError(f"detection must be one of {DETECTIONS}, got {detection!r}")
-    cfar = detection == "cfar"
-    if cfar:
-        if int(max_targets) != max_targets or max_targets < 1:
-            raise ValueError(f"max_targets must be a positive integer, got {max_targets}")
-        if not 0 < pfa <= 0.1:
-            raise ValueError(f"pfa must be in (0, 0.1], got {pfa}")
-        K = int(max_targets)
-    else:
-        if num_targets is None or int(num_targets) != num_targets or num_targets < 0:
-            raise ValueError(f"num_targets must be a non-negative integer, got {num_targets}")
-        K = int(num_targets)
+    cfar, K = detection_count(detection, num_targets=num_targets, pfa=pfa, max_targets=max_targets)
     m_tau, m_theta = DEFAULT_GRID[method] if grid is None else (int(grid[0]), int(grid[1]))
     if m_tau < L or m_theta < N:
         raise ValueError(f"grid (M_tau, M_theta) must be at least (L, N) = ({L}, {N}), got {(m_tau, m_theta)}")
