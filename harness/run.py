@@ -43,10 +43,11 @@ from harness.localize.direct import direct_block_frames, direct_task
 from harness.localize.estimate import Estimates, block_frames, estimate_task
 from harness.localize.parallel import WorkerMemory, peak_rss_mb, process_pool, resolve_workers, stop_pool
 from harness.localize.geometry import bistatic_location, mono_location
+from harness.localize.ghosts import EchoPrior, bistatic_ghosts, joint_ghosts, mono_ghosts
 from harness.localize.pipeline import LocalizerOptions, combine, combine_detected
 from harness.metrics import ErrorAccumulator, SetAccumulator, gospa, match_to_truth
 from harness.radar.signal import observe
-from harness.radar.waveform import random_code
+from harness.radar.waveform import SPEED_OF_LIGHT_M_S, random_code
 from harness.localize.geometry import world_to_radar
 from harness.scene.folding import fold_delay, window_start_bi_s, window_start_mono_s
 from harness.scene.pose import PoseUncertainty, draw_pose_errors, with_pose_errors
@@ -484,6 +485,19 @@ def finish_frames(job: _Job, *, scenario: Scenario, options: LocalizerOptions, p
     return columns, (frame, meth, slot)
 
 
+def _drop_detections(arrays, drop) -> None:
+    """Remove detections (in place) from a system's ``[delay, doa, amplitude, noise_var, count]``.
+
+    The remaining detections keep their order and come first; ``drop`` (F, M) bool.
+    """
+    d, th, a = arrays[:3]
+    keep = np.isfinite(d) & ~drop
+    order = np.argsort(~keep, axis=1, kind="stable")
+    for x, fill in ((d, np.nan), (th, np.nan), (a, 0)):
+        x[:] = np.where(np.take_along_axis(keep, order, 1), np.take_along_axis(x, order, 1), fill)
+    arrays[4][:] = keep.sum(1)
+
+
 def _gospa_rows(batch: FrameBatch, parts, c_m: float) -> dict[str, np.ndarray]:
     """``gospa.csv`` columns from ``(frame indices, method index, Gospa)`` parts, ordered by frame, method."""
     if not parts:
@@ -516,17 +530,39 @@ def _finish_detected(job: _Job, *, scenario: Scenario, options: LocalizerOptions
     arrays = {name: [np.full((F, M), np.nan), np.full((F, M), np.nan), np.zeros((F, M), complex), np.ones(F),
                      np.zeros(F, dtype=np.int64)] for name in ("mono", "bi")}
     direct_xy = np.full((F, M, 2), np.nan)
+    period = scenario.radar.code_length / bw
+    prior = (EchoPrior.from_link_budget(scenario.link_budget) if options.fold_prior == "radar_equation" else None)
     with profile("localization"):
         for name, idx, _, e in _task_results(job, profile):
             if name == "coop":
                 # NaN beyond each frame's count; what lies beyond max_range_m is not asked for
                 far = ~(e.range_m <= scenario.radar.max_range_m)
+                if prior is not None:
+                    S = e.amplitude.shape[1] - 1
+                    far |= joint_ghosts(e.range_m, e.doa_rad, np.abs(e.amplitude) ** 2 / e.noise_var[..., None],
+                                        radar_xy=batch.reported_ego_xy_m[idx],
+                                        coop_xy=batch.all_reported_coop_xy_m[idx, :S],
+                                        broadside_rad=batch.reported_ego_heading_rad[idx],
+                                        unambiguous_range_m=0.5 * SPEED_OF_LIGHT_M_S * period,
+                                        max_echo_range_m=scenario.radar.max_echo_range_m, prior=prior,
+                                        noise_floor=1.0 / (N * scenario.radar.code_length))
                 direct_xy[idx] = np.where(far[..., None], np.nan, e.xy_m)
                 continue
             d, th, a, nv, cnt = arrays[name]
             d[idx], th[idx], a[idx], nv[idx], cnt[idx] = e.delay_s, e.doa_rad, e.amplitude, e.noise_var, e.count
         ego_rep, head_rep, coop_seen = _read_in_windows(batch, scenario.radar, arrays["mono"][0], arrays["bi"][0],
                                                         arrays["bi"][1])
+        if prior is not None:
+            # Echoes from beyond the window that a single system cannot place: the nearest fold
+            # only where the power the radar equation predicts there makes it the likelier one.
+            kw = dict(period_s=period, max_echo_range_m=scenario.radar.max_echo_range_m, prior=prior,
+                      noise_floor=1.0 / (N * scenario.radar.code_length))
+            d, th, a, nv, cnt = arrays["mono"]
+            _drop_detections(arrays["mono"], mono_ghosts(d, np.abs(a) ** 2 / nv[:, None], **kw))
+            d, th, a, nv, cnt = arrays["bi"]
+            ghost = bistatic_ghosts(d, th, np.abs(a) ** 2 / nv[:, None], radar_xy=ego_rep, coop_xy=coop_seen,
+                                    broadside_rad=head_rep, **kw)
+            _drop_detections(arrays["bi"], ghost & (batch.coop_id != "")[:, None])
         est = {name: Estimates(d, th, a, nv, count=cnt) for name, (d, th, a, nv, cnt) in arrays.items()}
         has_coop = batch.coop_id != ""
         loc = combine_detected(

@@ -29,6 +29,10 @@ COOPERATIVE_METHODS: tuple[str, ...] = ("direct", "two_step")
 __all__ = ["COOPERATIVE_METHODS", "LocalizerOptions", "Localization", "localize", "combine", "PAPER_OPTIONS"]
 
 
+#: How a detection's range fold is chosen where the delays leave it open (LocalizerOptions.fold_prior).
+FOLD_PRIORS = ("radar_equation", "none")
+
+
 @dataclass(frozen=True)
 class LocalizerOptions:
     """Choices of the localizer, each selectable by name.
@@ -52,6 +56,10 @@ class LocalizerOptions:
         The cooperative estimate: ``direct``, one fit of target locations to both systems'
         data (:mod:`harness.localize.direct`), or ``two_step``, the per-system estimates
         associated and fused (``association``, ``fusion``).
+    fold_prior : {"radar_equation", "none"}
+        ``cfar`` in a scene with echoes beyond the window (``harness run``): a detection
+        whose fold the delays do not tell goes to the fold the echo's power makes likelier
+        (:mod:`harness.localize.ghosts`); ``none`` keeps the nearest.
     """
 
     estimator: str = "nomp"
@@ -62,6 +70,7 @@ class LocalizerOptions:
     detection: str = "known"
     pfa: float = DEFAULT_PFA
     max_targets: int = DEFAULT_MAX_TARGETS
+    fold_prior: str = "radar_equation"
     workers: int | None = field(default=None, compare=False)
 
     def __post_init__(self) -> None:
@@ -71,6 +80,7 @@ class LocalizerOptions:
             ("fusion", self.fusion, tuple(FUSIONS)),
             ("cooperative", self.cooperative, COOPERATIVE_METHODS),
             ("detection", self.detection, DETECTIONS),
+            ("fold_prior", self.fold_prior, FOLD_PRIORS),
         ):
             if value not in known:
                 raise ValueError(f"unknown {name} {value!r}; known: {', '.join(known)}")

@@ -1,0 +1,211 @@
+"""Which range fold an echo came from: the radar equation as a prior on the folds.
+
+A PMCW system reads delays modulo its code period, so an echo from beyond the unambiguous
+range ``R`` (the mono-static system's, or a bi-static path longer than a period) lands in
+the window as a ghost at ``r mod R``. Where a cooperator sees the target from elsewhere the
+delays tell the folds apart (:mod:`harness.localize.direct`); where they cannot (one system
+alone, a cooperator near the radar's line of sight, a leg blocked) only the echo's power
+can: a car folded in from 80 m to 30 m is about 17 dB weaker than a car at 30 m.
+
+:func:`nearest_fold_likelier` weighs the folds of one detection by the power each system
+measured against the power the radar equation predicts at each fold (:class:`EchoPrior`),
+and keeps the nearest only where it is the maximum a posteriori fold:
+
+- power: each system's fitted ``|a|^2 / sigma^2`` is exponential (Swerling 1, the most
+  spread of the fluctuation models) with the mean of a reference target at the fold's
+  legs, plus the fit's noise floor; with probability ``occlusion`` the system does not see
+  the target at all (a blocked leg), and only the noise floor is left;
+- position: every fold out to the farthest echo is as likely a priori. Traffic runs along
+  roads, so the vehicles in a radar's view spread about evenly in range (not in area,
+  which would favour far folds by ``r``), and the farther a vehicle the likelier a leg to
+  it is blocked (measured in ``dense_city``: echo sources per metre of range fall from 1 at
+  25 m to 0.6 at 75 m and 0.4 at 125 m). Measured on the same run's detections, the
+  uniform prior made 8 % fewer wrong fold decisions than one proportional to ``r``.
+
+The decision is the Bayes rule of the set metrics (:mod:`harness.metrics`), where a kept
+ghost and a dropped target cost the same (a false estimate and a miss, ``c^2 / 2`` each).
+It uses powers over the estimated noise, so scaling a frame does not change it.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = ["EchoPrior", "nearest_fold_likelier", "DEFAULT_OCCLUSION"]
+
+#: Prior probability that a system does not see a target the other systems see (a leg blocked).
+DEFAULT_OCCLUSION = 0.2
+
+
+@dataclass(frozen=True)
+class EchoPrior:
+    """The radar equation the localizer assumes: mean power of a reference target.
+
+    Attributes
+    ----------
+    snr_mono, snr_bi : float
+        Per-sample SNR (linear, ``|a|^2 / sigma^2``) of a target of the reference RCS at
+        ``reference_range_m`` (bi-static: both legs), the link budget's
+        ``snr_mono_db`` / ``snr_bi_db``.
+    reference_range_m : float
+    occlusion : float
+        Probability in [0, 1) that a system misses a target the others see.
+    """
+
+    snr_mono: float
+    snr_bi: float
+    reference_range_m: float
+    occlusion: float = DEFAULT_OCCLUSION
+
+    def __post_init__(self):
+        for name in ("snr_mono", "snr_bi", "reference_range_m"):
+            v = getattr(self, name)
+            if not (np.isfinite(v) and v > 0):
+                raise ValueError(f"{name} must be finite and positive, got {v!r}")
+        if not 0 <= self.occlusion < 1:
+            raise ValueError(f"occlusion must be in [0, 1), got {self.occlusion!r}")
+
+    @classmethod
+    def from_link_budget(cls, link, occlusion: float = DEFAULT_OCCLUSION) -> "EchoPrior":
+        """From a :class:`harness.config.LinkBudgetConfig` (its dB SNRs and reference range)."""
+        return cls(10 ** (link.snr_mono_db / 10), 10 ** (link.snr_bi_db / 10), float(link.reference_range_m),
+                   occlusion)
+
+    def mono_mean(self, r1_m) -> np.ndarray:
+        """Mean ``|a|^2 / sigma^2`` of a mono-static echo from range ``r1_m``."""
+        return self.snr_mono * (self.reference_range_m / np.asarray(r1_m, dtype=float)) ** 4
+
+    def bi_mean(self, r1_m, r2_m) -> np.ndarray:
+        """Mean ``|a|^2 / sigma^2`` of a bi-static echo with legs ``r1_m`` (receiver) and ``r2_m``."""
+        return self.snr_bi * (self.reference_range_m ** 2 / (np.asarray(r1_m, float) * np.asarray(r2_m, float))) ** 2
+
+
+def _log_exp(p, mean):
+    return -np.log(mean) - p / mean
+
+
+def nearest_fold_likelier(power, mean, *, noise_floor, occlusion: float = DEFAULT_OCCLUSION) -> np.ndarray:
+    """Whether the first fold hypothesis of each detection is the maximum a posteriori one.
+
+    Parameters
+    ----------
+    power : array_like, shape (..., S)
+        Each system's fitted ``|a|^2 / sigma^2`` of the detection (S >= 1 systems).
+    mean : array_like, shape (..., J, S)
+        The radar equation's mean of the same under each of J fold hypotheses (the first the
+        one to test, J >= 1); NaN where a hypothesis is impossible (beyond the echoes searched).
+    noise_floor : float or array_like broadcasting to (..., S)
+        ``|a|^2 / sigma^2`` that an amplitude fitted to noise alone has on average (``1 / (N L)``
+        for an N-element array and L samples per element).
+    occlusion : float
+        Probability in [0, 1) that a system does not see the target.
+
+    Returns
+    -------
+    ndarray of bool, shape (...)
+        True where no other hypothesis has a higher posterior (ties keep the first).
+    """
+    power = np.asarray(power, dtype=float)
+    mean = np.asarray(mean, dtype=float)
+    if mean.ndim != power.ndim + 1 or mean.shape[:-2] != power.shape[:-1] or mean.shape[-1] != power.shape[-1]:
+        raise ValueError(f"mean must have shape {power.shape[:-1] + ('J',) + power.shape[-1:]}, got {mean.shape}")
+    if not 0 <= occlusion < 1:
+        raise ValueError(f"occlusion must be in [0, 1), got {occlusion!r}")
+    eps = np.broadcast_to(np.asarray(noise_floor, dtype=float), power.shape)[..., None, :]
+    p = np.maximum(power, 0.0)[..., None, :]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        seen = np.log1p(-occlusion) + _log_exp(p, np.nan_to_num(mean, nan=1.0) + eps)
+        ll = np.logaddexp(seen, np.log(occlusion) + _log_exp(p, eps)) if occlusion > 0 else seen
+        ll = ll.sum(-1)
+    ll = np.where(np.isnan(mean).any(-1), -np.inf, ll)
+    return ll[..., 0] >= ll.max(-1)
+
+
+def _folds(max_echo_range_m: float, unambiguous_range_m: float) -> int:
+    """Hypotheses per detection: the window itself and every farther fold echoes can come from."""
+    return 1 + max(0, int(np.ceil(max_echo_range_m / unambiguous_range_m)))
+
+
+def mono_ghosts(delay_s, power, *, period_s: float, max_echo_range_m: float, prior: EchoPrior,
+                noise_floor: float) -> np.ndarray:
+    """Mono-static detections (F, K) more likely echoes from a farther fold, (F, K) bool.
+
+    ``delay_s`` are read in the window (:mod:`harness.scene.folding`), ``power`` (F, K) the
+    fitted ``|a|^2 / sigma^2``; folds are ``delay + j period_s`` out to ``max_echo_range_m``.
+    NaN delays (no detection) are not ghosts.
+    """
+    from harness.localize.geometry import SPEED_OF_LIGHT_M_S
+
+    r0 = 0.5 * SPEED_OF_LIGHT_M_S * np.asarray(delay_s, dtype=float)
+    r_u = 0.5 * SPEED_OF_LIGHT_M_S * period_s
+    r = r0[..., None] + r_u * np.arange(_folds(max_echo_range_m, r_u))
+    r = np.where(r <= max_echo_range_m, r, np.nan)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        mean = prior.mono_mean(r)
+    keep = nearest_fold_likelier(np.asarray(power, float)[..., None], mean[..., None],
+                                 noise_floor=noise_floor, occlusion=0.0)
+    return np.isfinite(r0) & ~keep
+
+
+def bistatic_ghosts(delay_s, doa_rad, power, *, radar_xy, coop_xy, broadside_rad, period_s: float,
+                    max_echo_range_m: float, prior: EchoPrior, noise_floor: float) -> np.ndarray:
+    """Bi-static detections (F, K) more likely echoes from a farther fold, (F, K) bool.
+
+    As :func:`mono_ghosts`, the folds located on their ellipses along the DOA
+    (:func:`harness.localize.geometry.bistatic_location`); ``radar_xy``, ``coop_xy`` (F, 2)
+    and ``broadside_rad`` (F,) the reported geometry.
+    """
+    from harness.localize.geometry import SPEED_OF_LIGHT_M_S, bistatic_location
+
+    d0 = np.asarray(delay_s, dtype=float)
+    th = np.asarray(doa_rad, dtype=float)
+    radar_xy, coop_xy = np.asarray(radar_xy, float), np.asarray(coop_xy, float)
+    J = _folds(max_echo_range_m, SPEED_OF_LIGHT_M_S * period_s / 2)
+    d = d0[..., None] + period_s * np.arange(J)  # (F, K, J)
+    F, K = d0.shape
+    xy = bistatic_location(np.nan_to_num(d.reshape(F, K * J)), np.nan_to_num(np.repeat(th, J, axis=1)), radar_xy,
+                           coop_xy, broadside_rad).reshape(F, K, J, 2)
+    r1 = np.hypot(*np.moveaxis(xy - radar_xy[:, None, None], -1, 0))
+    r2 = np.hypot(*np.moveaxis(xy - coop_xy[:, None, None], -1, 0))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        mean = np.where((r1 <= max_echo_range_m) | (np.arange(J) == 0), prior.bi_mean(r1, r2), np.nan)
+    keep = nearest_fold_likelier(np.asarray(power, float)[..., None], mean[..., None], noise_floor=noise_floor,
+                                 occlusion=0.0)
+    return np.isfinite(d0) & np.isfinite(th) & ~keep
+
+
+def joint_ghosts(range_m, doa_rad, power, *, radar_xy, coop_xy, broadside_rad, unambiguous_range_m: float,
+                 max_echo_range_m: float, prior: EchoPrior, noise_floor) -> np.ndarray:
+    """Joint (mono plus S bi-static) detections more likely echoes from a farther fold, (F, K) bool.
+
+    Parameters
+    ----------
+    range_m, doa_rad : (F, K)
+        The detections' radar-target range and DOA (radar frame); NaN: no detection.
+    power : (F, S + 1, K)
+        Each system's fitted ``|a|^2 / sigma^2``, the mono-static system first.
+    radar_xy : (F, 2); coop_xy : (F, S, 2); broadside_rad : (F,)
+        The reported geometry.
+    unambiguous_range_m : float
+        The mono-static window's length in range; folds are ``range + j R``.
+    noise_floor : float or (S + 1,)
+    """
+    from harness.localize.geometry import radar_to_world
+
+    r0 = np.asarray(range_m, dtype=float)
+    th = np.asarray(doa_rad, dtype=float)
+    J = _folds(max_echo_range_m, unambiguous_range_m)
+    r = r0[..., None] + unambiguous_range_m * np.arange(J)  # (F, K, J)
+    F, K = r0.shape
+    local = np.stack([r * np.cos(th)[..., None], r * np.sin(th)[..., None]], -1)
+    xy = radar_to_world(np.nan_to_num(local).reshape(F, K * J, 2), radar_xy, broadside_rad).reshape(F, K, J, 2)
+    coop_xy = np.asarray(coop_xy, dtype=float)
+    r2 = np.hypot(*np.moveaxis(xy[:, :, :, None] - coop_xy[:, None, None], -1, 0))  # (F, K, J, S)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        mean = np.concatenate([prior.mono_mean(r)[..., None], prior.bi_mean(r[..., None], r2)], axis=-1)
+    far = (r > max_echo_range_m) & (np.arange(J) > 0)
+    mean = np.where(far[..., None], np.nan, mean)
+    keep = nearest_fold_likelier(np.moveaxis(np.asarray(power, float), 1, 2), mean, noise_floor=noise_floor,
+                                 occlusion=prior.occlusion)
+    return np.isfinite(r0) & np.isfinite(th) & ~keep

@@ -1,0 +1,120 @@
+"""Folded echoes told from near targets by their power (harness.localize.ghosts)."""
+
+import numpy as np
+import pytest
+
+from harness.localize.direct import direct_estimate
+from harness.localize.estimate import estimate
+from harness.localize.ghosts import EchoPrior, joint_ghosts, mono_ghosts, nearest_fold_likelier
+from harness.radar.signal import observe
+from harness.radar.waveform import SPEED_OF_LIGHT_M_S as C0
+from harness.radar.waveform import random_code
+from harness.scene.folding import fold_delay, window_start_mono_s
+
+BW, L, N = 150e6, 50, 10
+T = L / BW
+R_U = 0.5 * C0 * T  # 49.97 m
+PRIOR = EchoPrior(snr_mono=100.0, snr_bi=10 ** 2.5, reference_range_m=20.0)  # the link budget's defaults
+
+
+def _mono_frames(range_m, f, rng, *, swerling: bool):
+    g = rng.exponential(size=(f, 1)) if swerling else np.ones((f, 1))
+    amp = np.sqrt(PRIOR.mono_mean(range_m) * g) * np.exp(1j * rng.uniform(0, 2 * np.pi, (f, 1)))
+    code = random_code(rng, L, size=(f,))
+    y = observe(np.full((f, 1), 2 * range_m / C0), np.full((f, 1), 0.2), amp, code, bandwidth_hz=BW, num_antennas=N,
+                noise_var=1.0, rng=rng)
+    return y, code
+
+
+def _mono_decisions(y, code, *, max_echo_range_m):
+    est = estimate(y, code, bandwidth_hz=BW, detection="cfar", pfa=1e-3, max_targets=4)
+    d = fold_delay(est.delay_s, window_start_mono_s(1.0, BW), T)
+    ghost = mono_ghosts(d, np.abs(est.amplitude) ** 2 / est.noise_var[:, None], period_s=T,
+                        max_echo_range_m=max_echo_range_m, prior=PRIOR, noise_floor=1.0 / (N * L))
+    first = est.count > 0
+    return first, ghost[:, 0]
+
+
+def test_swerling_echoes_follow_the_map_fold_rule():
+    # A car at 15 m and one at 65 m (folded onto 15 m), Swerling 1, echoes out to 100 m (two
+    # folds). With exponential powers of means m0 (15 m) and m1 (65 m), the MAP rule keeps
+    # the near fold iff p >= p* = ln(m0 / m1) / (1 / m1 - 1 / m0): a near car is dropped with
+    # probability 1 - exp(-p* / m0) (1.7 %), a far one kept with exp(-p* / m1) (0.3 %).
+    rng = np.random.default_rng(7)
+    m0, m1 = PRIOR.mono_mean(15.0), PRIOR.mono_mean(15.0 + R_U)
+    p_star = np.log(m0 / m1) / (1 / m1 - 1 / m0)
+    f = 3000
+    for r, expect_ghost in ((15.0, 1 - np.exp(-p_star / m0)), (15.0 + R_U, 1 - np.exp(-p_star / m1))):
+        y, code = _mono_frames(r, f, rng, swerling=True)
+        found, ghost = _mono_decisions(y, code, max_echo_range_m=100.0)
+        n = int(found.sum())
+        assert n > 0.9 * f  # a 65 m car is 26 dB over the noise after integration: detected
+        # the rate within its binomial 99.9 % interval (3.3 sigma), plus 0.3 % for the fitted
+        # power's own noise and the noise floor, which the closed form leaves out
+        tol = 3.3 * np.sqrt(expect_ghost * (1 - expect_ghost) / n) + 3e-3
+        assert ghost[found].mean() == pytest.approx(expect_ghost, abs=tol)
+
+
+def test_scaling_the_data_changes_no_fold_decision():
+    rng = np.random.default_rng(8)
+    y, code = _mono_frames(15.0 + R_U, 300, rng, swerling=True)
+    a = _mono_decisions(y, code, max_echo_range_m=150.0)
+    b = _mono_decisions(1e3 * y, code, max_echo_range_m=150.0)
+    np.testing.assert_array_equal(a[0], b[0])
+    np.testing.assert_array_equal(a[1], b[1])
+
+
+def test_no_farther_fold_no_ghost():
+    # Echoes only out to max_range: no hypothesis beyond the window, nothing is dropped.
+    rng = np.random.default_rng(9)
+    y, code = _mono_frames(15.0 + R_U, 50, rng, swerling=False)
+    found, ghost = _mono_decisions(y, code, max_echo_range_m=R_U)
+    assert found.all() and not ghost.any()
+
+
+@pytest.mark.parametrize("range_m, ghost_expected", [(15.0, False), (15.0 + R_U, True)])
+def test_joint_fit_drops_a_fold_its_geometry_cannot_place(range_m, ghost_expected):
+    # The cooperator 1 m beside the radar: its bi-static path folds with the mono-static one
+    # (a 100 m period of path for 50 m of range), so the delays cannot tell 15 m from 65 m;
+    # the powers can (constant RCS: no fade to blur them).
+    rng = np.random.default_rng(10)
+    f = 60
+    coop = np.array([[0.0, 1.0]])
+    t = np.array([range_m * np.cos(0.2), range_m * np.sin(0.2)])
+    r2 = np.hypot(*(t - coop[0]))
+    d_mono = np.full((f, 1), 2 * range_m / C0)
+    d_bi = np.full((f, 1), (range_m + r2 - 1.0) / C0)
+    phase = np.exp(1j * rng.uniform(0, 2 * np.pi, (2, f, 1)))
+    a_mono = np.sqrt(PRIOR.mono_mean(range_m)) * phase[0]
+    a_bi = np.sqrt(PRIOR.bi_mean(range_m, r2)) * phase[1]
+    codes = [random_code(rng, L, size=(f,)) for _ in range(2)]
+    ys = [observe(d, np.full((f, 1), 0.2), a, c, bandwidth_hz=BW, num_antennas=N, noise_var=1.0, rng=rng)
+          for d, a, c in ((d_mono, a_mono, codes[0]), (d_bi, a_bi, codes[1]))]
+    est = direct_estimate(ys, codes, bandwidth_hz=BW, radar_xy=np.zeros(2), coop_xy=coop, detection="cfar",
+                          search_range_m=150.0)
+    ghost = joint_ghosts(est.range_m, est.doa_rad, np.abs(est.amplitude) ** 2 / est.noise_var[..., None],
+                         radar_xy=np.zeros((f, 2)), coop_xy=np.broadcast_to(coop, (f, 1, 2)),
+                         broadside_rad=np.zeros(f), unambiguous_range_m=R_U, max_echo_range_m=150.0, prior=PRIOR,
+                         noise_floor=1.0 / (N * L))
+    reported = (est.range_m <= R_U) & ~ghost  # what the run keeps: inside the window and not a ghost
+    strongest = reported[:, 0]
+    if ghost_expected:
+        assert strongest.mean() < 0.05
+    else:
+        assert strongest.all()
+        np.testing.assert_allclose(est.range_m[:, 0], range_m, atol=0.2)
+
+
+def test_nearest_fold_likelier_checks_shapes_and_handles_impossible_folds():
+    p = np.array([[1.0]])
+    # a lone hypothesis is always the likelier; an impossible (NaN) alternative never wins
+    assert nearest_fold_likelier(p, np.array([[[1.0]]]), noise_floor=0.002).tolist() == [True]
+    assert nearest_fold_likelier(p, np.array([[[1.0], [np.nan]]]), noise_floor=0.002).tolist() == [True]
+    # a power far below the near fold's mean and at the far fold's: the far fold
+    assert nearest_fold_likelier(np.array([[0.01]]), np.array([[[100.0], [0.01]]]), noise_floor=0.002).tolist() == [False]
+    with pytest.raises(ValueError, match="mean must have shape"):
+        nearest_fold_likelier(p, np.ones((1, 2)), noise_floor=0.002)
+    with pytest.raises(ValueError, match="occlusion"):
+        nearest_fold_likelier(p, np.ones((1, 1, 1)), noise_floor=0.002, occlusion=1.0)
+    with pytest.raises(ValueError, match="snr_mono"):
+        EchoPrior(snr_mono=0.0, snr_bi=1.0, reference_range_m=20.0)
