@@ -48,9 +48,9 @@ from harness.localize.pipeline import LocalizerOptions, combine, combine_detecte
 from harness.metrics import ErrorAccumulator, SetAccumulator, gospa, match_to_truth
 from harness.radar.signal import observe
 from harness.radar.waveform import SPEED_OF_LIGHT_M_S, random_code
-from harness.localize.geometry import world_to_radar
+from harness.localize.geometry import radar_to_world, world_to_radar
 from harness.scene.folding import fold_delay, window_start_bi_s, window_start_mono_s
-from harness.scene.pose import PoseUncertainty, draw_pose_errors, with_pose_errors
+from harness.scene.pose import PoseUncertainty, calibrated_ego_pose, draw_pose_errors, with_pose_errors
 
 __all__ = ["run_scenario", "RunResult", "METHODS", "CRB_COLUMNS", "localize_frames", "format_profile"]
 
@@ -306,9 +306,12 @@ def association_outcome(b: FrameBatch, loc) -> tuple[int, int]:
     return int(paired.sum()), int((paired & (owners[0] == partner) & (owners[0] >= 0)).sum())
 
 
-def _relative_error(batch: FrameBatch, frame, est_xy, true_xy) -> np.ndarray:
-    """The estimate in the ego's frame as it believes it, against the truth in its true frame, metres."""
-    est_rel = world_to_radar(est_xy[:, None], batch.reported_ego_xy_m[frame], batch.reported_ego_heading_rad[frame])
+def _relative_error(batch: FrameBatch, frame, est_xy, true_xy, believed) -> np.ndarray:
+    """The estimate in the ego's frame as it believes it, against the truth in its true frame, metres.
+
+    ``believed``: the ego pose (xy, heading) per row that the estimate was placed with.
+    """
+    est_rel = world_to_radar(est_xy[:, None], *believed)
     true_rel = world_to_radar(true_xy[:, None], batch.ego_xy_m[frame], batch.ego_heading_rad[frame])
     return np.hypot(*(est_rel - true_rel)[:, 0].T)
 
@@ -325,6 +328,30 @@ def _task_results(job: _Job, profile: _Profile):
             if job.memory is not None:
                 job.memory.add(pid, peak_mb)
         yield name, idx, k, e
+
+
+def _direct_world(batch: FrameBatch, idx, e, pose: PoseUncertainty):
+    """A direct task's estimates on the map: locations (n, K, 2) and the ego pose (n, 2), (n,) they use.
+
+    The joint fit calibrates each cooperator's position in the radar frame; with the
+    cooperators' own reports that is a second fix of the ego's pose
+    (:func:`harness.scene.pose.calibrated_ego_pose`), which places the fit's radar-frame
+    locations on the map. The relative estimate (in that pose's frame) is the fit's own.
+    """
+    ego, head = batch.reported_ego_xy_m[idx], batch.reported_ego_heading_rad[idx]
+    if e.calibration_info is not None and e.calibration_info.shape[1]:
+        S = e.calibration_info.shape[1] // 2
+        ego, head = calibrated_ego_pose(ego, head, batch.all_reported_coop_xy_m[idx, :S], e.calibration_info,
+                                        e.calibration_vec, pose)
+    local = np.stack([e.range_m * np.cos(e.doa_rad), e.range_m * np.sin(e.doa_rad)], -1)
+    return radar_to_world(local, ego, head), ego, head
+
+
+def _believed_pose(batch: FrameBatch, frame, meth, believed, options):
+    """Per row, the ego pose the method placed its estimate with: the calibrated one for direct coop."""
+    coop = (meth == METHODS.index("coop")) & (options.cooperative == "direct")
+    return (np.where(coop[:, None], believed[0][frame], batch.reported_ego_xy_m[frame]),
+            np.where(coop, believed[1][frame], batch.reported_ego_heading_rad[frame]))
 
 
 def coop_truth(batch: FrameBatch) -> np.ndarray:
@@ -374,14 +401,15 @@ def finish_frames(job: _Job, *, scenario: Scenario, options: LocalizerOptions, p
         kmax = int(counts.max(initial=0))
         est[name] = (counts, np.zeros((F, kmax)), np.zeros((F, kmax)), np.zeros((F, kmax), complex), np.zeros(F))
     direct_xy = np.full((F, batch.max_targets, 2), np.nan)
+    pose_unc = PoseUncertainty.from_config(scenario.pose)
+    believed = [batch.reported_ego_xy_m.copy(), batch.reported_ego_heading_rad.copy()]  # coop's ego pose
     with profile("localization"):
         for name, idx, k, e in _task_results(job, profile):
             if name == "coop":
-                direct_xy[idx, :k] = e.xy_m
+                direct_xy[idx, :k], believed[0][idx], believed[1][idx] = _direct_world(batch, idx, e, pose_unc)
                 continue
             _, d, th, a, nv = est[name]
             d[idx, :k], th[idx, :k], a[idx, :k], nv[idx] = e.delay_s, e.doa_rad, e.amplitude, e.noise_var
-    pose_unc = PoseUncertainty.from_config(scenario.pose)
     ego_rep, head_rep, coop_seen = _read_in_windows(batch, scenario.radar, est["mono"][1], est["bi"][1], est["bi"][2])
 
     pieces = []  # (frame index, method index, slot, est_xy, err)
@@ -452,10 +480,7 @@ def finish_frames(job: _Job, *, scenario: Scenario, options: LocalizerOptions, p
     order = np.lexsort((slot, meth, frame))
     frame, meth, slot, est_xy, err = frame[order], meth[order], slot[order], est_xy[order], err[order]
     true_xy = batch.target_xy_m[frame, slot]
-    # Relative error: the estimate in the ego's frame as it believes it, the truth in its true frame.
-    est_rel = world_to_radar(est_xy[:, None], batch.reported_ego_xy_m[frame], batch.reported_ego_heading_rad[frame])
-    true_rel = world_to_radar(true_xy[:, None], batch.ego_xy_m[frame], batch.ego_heading_rad[frame])
-    err_rel = np.hypot(*(est_rel - true_rel)[:, 0].T)
+    err_rel = _relative_error(batch, frame, est_xy, true_xy, _believed_pose(batch, frame, meth, believed, options))
     columns = {
         "time_s": batch.time_s[frame],
         "ego_id": batch.ego_id[frame],
@@ -530,6 +555,8 @@ def _finish_detected(job: _Job, *, scenario: Scenario, options: LocalizerOptions
     arrays = {name: [np.full((F, M), np.nan), np.full((F, M), np.nan), np.zeros((F, M), complex), np.ones(F),
                      np.zeros(F, dtype=np.int64)] for name in ("mono", "bi")}
     direct_xy = np.full((F, M, 2), np.nan)
+    pose_unc = PoseUncertainty.from_config(scenario.pose)
+    believed = [batch.reported_ego_xy_m.copy(), batch.reported_ego_heading_rad.copy()]  # coop's ego pose
     period = scenario.radar.code_length / bw
     prior = (EchoPrior.from_link_budget(scenario.link_budget) if options.fold_prior == "radar_equation" else None)
     with profile("localization"):
@@ -546,7 +573,8 @@ def _finish_detected(job: _Job, *, scenario: Scenario, options: LocalizerOptions
                                         unambiguous_range_m=0.5 * SPEED_OF_LIGHT_M_S * period,
                                         max_echo_range_m=scenario.radar.max_echo_range_m, prior=prior,
                                         noise_floor=1.0 / (N * scenario.radar.code_length))
-                direct_xy[idx] = np.where(far[..., None], np.nan, e.xy_m)
+                xy, believed[0][idx], believed[1][idx] = _direct_world(batch, idx, e, pose_unc)
+                direct_xy[idx] = np.where(far[..., None], np.nan, xy)
                 continue
             d, th, a, nv, cnt = arrays[name]
             d[idx], th[idx], a[idx], nv[idx], cnt[idx] = e.delay_s, e.doa_rad, e.amplitude, e.noise_var, e.count
@@ -613,7 +641,9 @@ def _finish_detected(job: _Job, *, scenario: Scenario, options: LocalizerOptions
         "ego_x_m": batch.ego_xy_m[frame, 0], "ego_y_m": batch.ego_xy_m[frame, 1],
         "coop_x_m": batch.coop_xy_m[frame, 0], "coop_y_m": batch.coop_xy_m[frame, 1],
         "true_x_m": true_xy[:, 0], "true_y_m": true_xy[:, 1], "est_x_m": est_xy[:, 0], "est_y_m": est_xy[:, 1],
-        "err_m": np.asarray(err, dtype=float), "err_rel_m": _relative_error(batch, frame, est_xy, true_xy),
+        "err_m": np.asarray(err, dtype=float),
+        "err_rel_m": _relative_error(batch, frame, est_xy, true_xy, _believed_pose(batch, frame, meth, believed,
+                                                                                  options)),
         "range_m": pick(batch.range_mono_m, np.nan),
         "snr_mono_db": pick(batch.snr_mono_db, np.nan), "snr_bi_db": pick(batch.snr_bi_db, np.nan),
         "num_coops": batch.num_coops[frame],

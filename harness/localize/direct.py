@@ -104,6 +104,13 @@ class DirectEstimates:
     count : ndarray of int, shape (F,), or None
         Detections per frame (``detection="cfar"``); entries beyond a frame's count are NaN
         (locations) and 0 (amplitudes).
+    calibration_info, calibration_vec : ndarray, shapes (F, 2S, 2S) and (F, 2S), or None
+        With a ``pose``: what the data say about the correction ``dq`` of each cooperator's
+        reported position in the radar frame (cooperator 1's x, y, then the next), as the
+        information (1/m^2) and information vector (1/m) of its likelihood
+        ``exp(-dq^T I dq / 2 + v^T dq)``, the prior taken out
+        (:func:`harness.scene.pose.calibrated_ego_pose` turns it into the ego's pose).
+        Zero where the pose is exact or nothing was detected.
     """
 
     xy_m: np.ndarray
@@ -112,6 +119,8 @@ class DirectEstimates:
     amplitude: np.ndarray
     noise_var: np.ndarray
     count: np.ndarray | None = None
+    calibration_info: np.ndarray | None = None
+    calibration_vec: np.ndarray | None = None
 
 
 def _delays(r, u, q, df, off=None):
@@ -146,13 +155,18 @@ def _delays(r, u, q, df, off=None):
 class _Joint:
     """The systems of one block: per-system matched-filter models and the joint LM fit.
 
-    With ``pose`` (a :class:`harness.scene.pose.PoseUncertainty`) every bi-static delay of
-    every target carries an offset ``d`` (normalised delay) with the Gaussian prior
-    ``N(0, v)``, ``v`` the delay variance the reported geometry and the clock allow
-    (:func:`harness.scene.pose.bistatic_delay_var_s2` at the target); the offsets are fitted
-    with the locations and cost ``prior_scale * d^2 / (2 v)`` (``prior_scale`` (F,): the
-    weighted cost of one unit of negative log-likelihood, 1 when the weights are the inverse
-    noise variances).
+    With ``pose`` (a :class:`harness.scene.pose.PoseUncertainty`) the bi-static delays carry
+    the errors of the reported geometry: cooperator s's position in the radar frame is off by
+    ``dq_s`` (2-D: both vehicles' GNSS errors and the ego's heading error) and its clock by
+    ``b_s``, common to all of the frame's targets. The calibration ``theta_s = (dq_s, b_s)``
+    has the Gaussian prior the pose allows (``S_b`` and the clock variance of
+    :func:`harness.scene.pose.bistatic_delay_var_s2`) and is fitted with the locations, at a
+    cost ``prior_scale * theta^T S^-1 theta / 2`` (``prior_scale`` (F,): the weighted cost of
+    one unit of negative log-likelihood, 1 when the weights are the inverse noise
+    variances). Each target's bi-static delay offset is then ``d = G theta_s`` (``G`` the
+    delay's sensitivity to the cooperator's position and clock, taken at the fit's start):
+    one frame's targets calibrate their cooperator together, where independent offsets per
+    target would each discard that target's bi-static range.
     """
 
     def __init__(self, zs, yys, models, q, df, weights, pose=None, prior_scale=None):
@@ -160,7 +174,8 @@ class _Joint:
         self.weights = weights  # (F, S + 1): 1 / noise variance of each system
         self.pose = pose if pose is not None and len(models) > 1 and not pose.is_zero else None
         self.prior_scale = np.ones(len(q)) if prior_scale is None else prior_scale
-        self.var = None  # (F, S, K): the offsets' prior variance, set by lm
+        self.G = None  # (F, S, K, 3): d offset / d theta, set by lm
+        self.prec = None  # (F, S, 3, 3): theta's prior precision, set by lm
 
     @property
     def fits_offsets(self) -> bool:
@@ -170,21 +185,48 @@ class _Joint:
         j = _Joint([z[idx] for z in self.zs], [yy[idx] for yy in self.yys],
                    [m.take(idx) for m in self.models], self.q[idx], self.df, self.weights[idx], self.pose,
                    self.prior_scale[idx])
-        j.var = None if self.var is None else self.var[idx]
+        j.G = None if self.G is None else self.G[idx]
+        j.prec = None if self.prec is None else self.prec[idx]
         return j
 
-    def offset_var(self, r, u):
-        """Prior variance of each bi-static delay's pose offset at (r, u), (F, S, K), normalised delay^2."""
+    def offset_jac(self, r, u):
+        """``d offset / d theta`` at (r, u): (F, S, K, 3), ``theta = (dq_x, dq_y [m], b [normalised delay])``."""
         cos = np.sqrt(np.maximum(1.0 - u**2, _MIN_COS**2))
-        p = np.stack([r * cos, r * u], -1)
-        zero = np.zeros((r.shape[0], 2))
-        v = np.stack([bistatic_delay_var_s2(p, zero, self.q[:, s], self.pose) * self.df[s + 1] ** 2
-                      for s in range(self.q.shape[1])], axis=1)
-        return np.maximum(v, 1e-30)
+        p = np.stack([r * cos, r * u], -1)  # (F, K, 2)
+        d = p[:, None] - self.q[:, :, None]  # (F, S, K, 2)
+        e_c = d / np.maximum(np.linalg.norm(d, axis=-1, keepdims=True), 1e-9)
+        e_b = self.q / np.maximum(np.linalg.norm(self.q, axis=-1, keepdims=True), 1e-9)
+        gq = -(e_c + e_b[:, :, None]) * (self.df[1:] / SPEED_OF_LIGHT_M_S)[None, :, None, None]
+        return np.concatenate([gq, np.ones(gq.shape[:-1] + (1,))], axis=-1)
 
-    def point(self, r, u, amp, off):
-        """Per-system terms at (r, u, amp, off): list of (a, b, ap, bl, qy, q, cost), delays, weighted cost."""
-        nu, dr, du = _delays(r, u, self.q, self.df, off if self.fits_offsets else None)
+    def theta_precision(self):
+        """Prior precision of theta (F, S, 3, 3): both vehicles' position errors and the heading
+        error move the cooperator in the radar frame (``S_b``), the clock shifts the delay."""
+        q = self.q
+        base2 = np.sum(q**2, -1)
+        n = np.stack([-q[..., 1], q[..., 0]], -1) / np.sqrt(np.maximum(base2, 1e-18))[..., None]
+        cov = np.zeros(q.shape[:2] + (3, 3))
+        cov[..., :2, :2] = (2 * self.pose.position_std_m**2 * np.eye(2)
+                            + self.pose.heading_std_rad**2 * base2[..., None, None] * n[..., :, None] * n[..., None, :])
+        cov[..., 2, 2] = self.pose.clock_std_s**2 * self.df[1:] ** 2
+        # a component the pose leaves exact is held (nearly) fixed: 0.1 mm, 1e-7 of a delay cell
+        cov += np.diag([1e-8, 1e-8, 1e-14])
+        return np.linalg.inv(cov)
+
+    def theta_from_offsets(self, off):
+        """Calibration (F, S, 3) that best explains per-target offsets ``off`` (F, S, K): the
+        Gaussian conditional mean under the prior, a warm start for :meth:`lm`."""
+        cov = np.linalg.inv(self.prec)  # (F, S, 3, 3)
+        gc = np.einsum("fskc,fscd->fskd", self.G, cov)
+        m = np.einsum("fskd,fsld->fskl", gc, self.G)  # G S G^T, (F, S, K, K)
+        kk = np.arange(m.shape[-1])
+        m[..., kk, kk] += 1e-3 * np.maximum(m[..., kk, kk], 1e-30)
+        return np.einsum("fskc,fsk->fsc", gc, np.linalg.solve(m, off[..., None])[..., 0])
+
+    def point(self, r, u, amp, theta):
+        """Per-system terms at (r, u, amp, theta): list of (a, b, ap, bl, qy, q, cost), delays, weighted cost."""
+        off = np.einsum("fskc,fsc->fsk", self.G, theta) if self.fits_offsets else None
+        nu, dr, du = _delays(r, u, self.q, self.df, off)
         # one receive array: the steering vectors and their antenna Gram factors are the
         # same for every system (all models share N), so they are computed once
         m0 = self.models[0]
@@ -198,15 +240,16 @@ class _Joint:
             terms.append((a, b, ap, bl, qy, *m.residual_terms(yy, amp[:, s], ap, bl, qy)))
         cost = sum(self.weights[:, s] * t[-1] for s, t in enumerate(terms))
         if self.fits_offsets:
-            cost = cost + self.prior_scale * np.sum(off**2 / (2.0 * self.var), axis=(1, 2))
+            cost = cost + 0.5 * self.prior_scale * np.einsum("fsc,fscd,fsd->f", theta, self.prec, theta)
         return terms, (dr, du), cost
 
-    def normal(self, amp, off, terms, jac):
-        """Gauss-Newton normal matrix and gradient over (amplitudes per system, r, u[, offsets]).
+    def normal(self, amp, theta, terms, jac):
+        """Gauss-Newton normal matrix and gradient over (amplitudes per system, r, u[, theta]).
 
-        Parameters are type-major: ``Re a_0, Im a_0, ..., Re a_S, Im a_S, r, u`` and, when
-        the offsets are fitted, ``d_1 .. d_S``, K each. A bi-static offset enters its
-        system's delay with derivative 1, so its rows are that system's delay rows.
+        Parameters are type-major: ``Re a_0, Im a_0, ..., Re a_S, Im a_S, r, u``, K each,
+        then, when the pose is fitted, ``theta_1 .. theta_S``, 3 each. The matrix is built
+        over per-target offsets ``d_1 .. d_S`` (one enters its system's delay with derivative
+        1, so its rows are that system's delay rows) and contracted with ``G``.
         """
         dr, du = jac
         F, n_sys, K = amp.shape
@@ -247,14 +290,25 @@ class _Joint:
                 g[:, jd] = g_nu
         # the lower geometry-amplitude blocks are the upper ones' transposes
         H[:, geo:, :, :geo] = np.transpose(H[:, :geo, :, geo:], (0, 3, 4, 1, 2))
-        if self.fits_offsets:
-            # the prior's half Hessian and half negative gradient: scale d^2 / (2 v)
-            prec = self.prior_scale[:, None, None] / (2.0 * self.var)  # (F, S, K)
-            kk = np.arange(K)
-            for s in range(1, n_sys):
-                H[:, geo + 1 + s, kk, geo + 1 + s, kk] += prec[:, s - 1]
-                g[:, geo + 1 + s] -= prec[:, s - 1] * off[:, s - 1]
-        return H.reshape(F, P * K, P * K), g.reshape(F, P * K)
+        if not self.fits_offsets:
+            return H.reshape(F, P * K, P * K), g.reshape(F, P * K)
+        # offsets d = G theta: contract their rows and columns with G
+        nl, S, G = geo + 2, n_sys - 1, self.G
+        h_lt = np.einsum("fpisk,fskc->fpisc", H[:, :nl, :, nl:], G).reshape(F, nl * K, 3 * S)
+        h_tt = np.einsum("fskc,fsktl,ftld->fsctd", G, H[:, nl:, :, nl:], G).reshape(F, 3 * S, 3 * S)
+        g_t = np.einsum("fskc,fsk->fsc", G, g[:, nl:])
+        # the prior's half Hessian and half negative gradient: scale theta^T S^-1 theta / 2
+        half = 0.5 * self.prior_scale[:, None, None, None] * self.prec  # (F, S, 3, 3)
+        for s in range(S):
+            h_tt[:, 3 * s:3 * s + 3, 3 * s:3 * s + 3] += half[:, s]
+        g_t = g_t - np.einsum("fscd,fsd->fsc", half, theta)
+        n = nl * K + 3 * S
+        out = np.empty((F, n, n))
+        out[:, :nl * K, :nl * K] = H[:, :nl, :, :nl].reshape(F, nl * K, nl * K)
+        out[:, :nl * K, nl * K:] = h_lt
+        out[:, nl * K:, :nl * K] = np.swapaxes(h_lt, 1, 2)
+        out[:, nl * K:, nl * K:] = h_tt
+        return out, np.concatenate([g[:, :nl].reshape(F, nl * K), g_t.reshape(F, 3 * S)], axis=1)
 
     def lm(self, r, u, amp, off, *, iterations: int, rtol: float = 1e-5):
         """Levenberg-Marquardt on all K locations, amplitudes (and offsets) of every frame.
@@ -262,14 +316,21 @@ class _Joint:
         Frames stop when an accepted step lowers the cost by less than ``rtol`` (relative)
         or the Gauss-Newton model predicts that the next lightly damped one would; damping
         x10 after a rejected step, by the gain ratio after an accepted one (Nielsen 1999),
-        as in :meth:`harness.localize.estimate._Model.lm_step_eval`. The offsets' prior
-        variance is taken at the starting locations and held during the fit.
+        as in :meth:`harness.localize.estimate._Model.lm_step_eval`. ``off`` (F, S, K): the
+        per-target bi-static offsets to start from; the calibration theta starts where they
+        point (:meth:`theta_from_offsets`), ``G`` is taken at the starting locations and held
+        during the fit, and the offsets returned are ``G theta``.
         """
         F = r.shape[0]
-        r, u, amp, off = r.copy(), u.copy(), amp.copy(), off.copy()
+        r, u, amp = r.copy(), u.copy(), amp.copy()
+        K = r.shape[1]
         if self.fits_offsets:
-            self.var = self.offset_var(r, u)
-        terms, jac, cost = self.point(r, u, amp, off)
+            self.G = self.offset_jac(r, u)
+            self.prec = self.theta_precision()
+            theta = self.theta_from_offsets(off)
+        else:
+            theta = np.zeros((F, 0, 3))
+        terms, jac, cost = self.point(r, u, amp, theta)
         lam = np.full(F, 1e-3)
         going = np.arange(F)
         sub = self
@@ -279,10 +340,10 @@ class _Joint:
             if going.size == 0:
                 break
             sub = self.take(going) if going.size < F else self
-            rs, us, amps, offs, costs, lams = r[going], u[going], amp[going], off[going], cost[going], lam[going]
+            rs, us, amps, ths, costs, lams = r[going], u[going], amp[going], theta[going], cost[going], lam[going]
             ts = terms if going.size == F else [tuple(x[going] for x in t) for t in terms]
             js = jac if going.size == F else tuple(x[going] for x in jac)
-            H, grad = sub.normal(amps, offs, ts, js)
+            H, grad = sub.normal(amps, ths, ts, js)
             n_par = H.shape[-1]
             diag = np.diagonal(H, axis1=1, axis2=2).copy()
             H.reshape(len(going), -1)[:, :: n_par + 1] += (lams[:, None] * diag + 1e-12 * diag.max(1, keepdims=True)
@@ -290,20 +351,20 @@ class _Joint:
             step = np.linalg.solve(H, grad[..., None])[..., 0]
             predicted = np.einsum("fi,fi->f", grad, step) + lams * np.einsum("fi,fi,fi->f", diag, step, step)
             done = (predicted <= rtol * np.abs(costs)) & (lams <= 1e-3)
-            st = step.reshape(len(going), n_par // amp.shape[2], -1)
+            st = step[:, :(geo + 2) * K].reshape(len(going), geo + 2, K)
             amp_new = amps + st[:, 0:geo:2] + 1j * st[:, 1:geo:2]
             r_new = np.maximum(rs + st[:, geo], _MIN_RANGE_M)
             # the array response is periodic in u with period 2 (u = 1 and u = -1 are one
             # direction at endfire): wrap, as the single-system estimator does
             u_new = np.mod(us + st[:, geo + 1] + 1.0, 2.0) - 1.0
-            off_new = offs + st[:, geo + 2:] if self.fits_offsets else offs
-            terms_new, jac_new, cost_new = sub.point(r_new, u_new, amp_new, off_new)
+            th_new = ths + step[:, (geo + 2) * K:].reshape(ths.shape)
+            terms_new, jac_new, cost_new = sub.point(r_new, u_new, amp_new, th_new)
             ok = (cost_new < costs) & ~done
             rho = (costs - cost_new) / np.maximum(predicted, np.finfo(float).tiny)
             shrink = np.maximum(1 / 3, 1 - (2 * np.clip(rho, 0.0, 1.0) - 1) ** 3)
             decrease = np.where(ok, (costs - cost_new) / np.maximum(np.abs(costs), np.finfo(float).tiny), 0.0)
             gi = going[ok]
-            r[gi], u[gi], amp[gi], off[gi], cost[gi] = r_new[ok], u_new[ok], amp_new[ok], off_new[ok], cost_new[ok]
+            r[gi], u[gi], amp[gi], theta[gi], cost[gi] = r_new[ok], u_new[ok], amp_new[ok], th_new[ok], cost_new[ok]
             for t, t_new in zip(terms, terms_new):
                 for x, x_new in zip(t, t_new):
                     x[gi] = x_new[ok]
@@ -312,6 +373,7 @@ class _Joint:
             lam[going] = np.where(ok, lams * shrink, lams * 10)
             keep = ~done & ((decrease > rtol) | ~ok) & (lam[going] < 1e12)
             going = going[keep]
+        off = np.einsum("fskc,fsc->fsk", self.G, theta) if self.fits_offsets else np.zeros((F, amp.shape[1] - 1, K))
         return r, u, amp, off, cost
 
 
@@ -644,13 +706,14 @@ def direct_estimate(
     amp = np.zeros((F, n_sys, K), dtype=complex)
     nv_out = np.zeros((F, n_sys))
     count = np.zeros(F, dtype=np.int64)
+    info, vec = np.zeros((F, 2 * (n_sys - 1), 2 * (n_sys - 1))), np.zeros((F, 2 * (n_sys - 1)))
     blk = direct_block_frames(K, n_sys)
     for i in range(0, F, blk):
         sl = slice(i, i + blk)
         args = ([y[sl].astype(complex, copy=False) for y in ys], [sp if len(sp) == 1 else sp[sl] for sp in spectra],
                 q[sl], df, K, (m_tau, m_theta), folds)
-        r[sl], u[sl], amp[sl], nv_out[sl], count[sl] = _block(*args, 1.0 / nv[sl], max_joint_iterations,
-                                                              max_iterations, pose, eta[sl] if cfar else None)
+        r[sl], u[sl], amp[sl], nv_out[sl], count[sl], info[sl], vec[sl] = _block(
+            *args, 1.0 / nv[sl], max_joint_iterations, max_iterations, pose, eta[sl] if cfar else None)
         # Detection weighs the systems by the first guess; where the residuals show the noise
         # levels differ by more than 30x from it (e.g. no guess, one system 40 dB noisier:
         # its noise swamps the combined statistic), detect again under the estimated weights.
@@ -661,15 +724,16 @@ def direct_estimate(
             sub = ([y[redo] for y in args[0]], [sp if len(sp) == 1 else sp[redo] for sp in args[1]], args[2][redo],
                    *args[3:])
             fr = np.arange(F)[sl][redo]
-            r[fr], u[fr], amp[fr], nv_out[fr], count[fr] = _block(*sub, 1.0 / nv_out[fr], max_joint_iterations,
-                                                                  max_iterations, pose, eta[fr] if cfar else None)
+            r[fr], u[fr], amp[fr], nv_out[fr], count[fr], info[fr], vec[fr] = _block(
+                *sub, 1.0 / nv_out[fr], max_joint_iterations, max_iterations, pose, eta[fr] if cfar else None)
     order = np.argsort(-np.sqrt((np.abs(amp) ** 2 / nv_out[:, :, None]).sum(1)), axis=1, kind="stable")
     r = np.take_along_axis(r, order, axis=1)
     u = np.take_along_axis(u, order, axis=1)
     amp = np.take_along_axis(amp, order[:, None], axis=2)
     local = np.stack([r * np.sqrt(1 - u**2), r * u], axis=-1)
     return DirectEstimates(xy_m=radar_to_world(local, radar_xy, broadside), range_m=r, doa_rad=np.arcsin(u),
-                           amplitude=amp, noise_var=nv_out, count=count if cfar else None)
+                           amplitude=amp, noise_var=nv_out, count=count if cfar else None,
+                           calibration_info=info, calibration_vec=vec)
 
 
 #: A candidate in a farther fold must explain the data better than its alias in the nearest
@@ -745,7 +809,9 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
     off = np.zeros((F, n_sys - 1, K))
     count = np.zeros(F, dtype=np.int64)
     if K == 0:
-        return r, u, amp, np.stack([_power(y) for y in ys], axis=1) / n_obs, count
+        s2 = 2 * (n_sys - 1)
+        return (r, u, amp, np.stack([_power(y) for y in ys], axis=1) / n_obs, count, np.zeros((F, s2, s2)),
+                np.zeros((F, s2)))
     norms = np.stack([np.broadcast_to(m.norm, (F,)) for m in models], axis=1)
     maps = _bi_cell_maps(q, df, grid, dr_m, folds)
     windows = _offset_windows(q, df, grid, joint.pose)
@@ -856,6 +922,7 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
     # system's from its residual and polish the fit under them. Frames are fitted in groups
     # of equal counts.
     nv = np.empty((F, n_sys))
+    info, vec = np.zeros((F, 2 * (n_sys - 1), 2 * (n_sys - 1))), np.zeros((F, 2 * (n_sys - 1)))
     for n in np.unique(count):
         idx = np.flatnonzero(count == n)
         if n == 0:
@@ -884,7 +951,46 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
                                   / dof, 1e-300)
         r[idx, :n], u[idx, :n], amp[idx, :, :n], off[idx, :, :n] = rr, uu, aa, oo
         nv[idx] = nv_n
-    return r, u, amp, nv, count
+        if joint.fits_offsets:
+            cal = joint.take(idx)
+            cal.weights, cal.prior_scale = 1.0 / nv_n, np.ones(idx.size)
+            info[idx], vec[idx] = _calibration(cal, rr, uu, aa, oo)
+    return r, u, amp, nv, count, info, vec
+
+
+def _calibration(joint, r, u, amp, off):
+    """What the frames' data say about each cooperator's position in the radar frame.
+
+    At the fit (ML weights, ``prior_scale`` 1: the cost is the negative log-likelihood), the
+    Gauss-Newton information on theta with the locations and amplitudes marginalised out,
+    less the prior on the positions (the clock keeps its prior and is marginalised out).
+    Returns the information (F, 2S, 2S), 1/m^2, and the information vector (F, 2S), 1/m,
+    of the correction ``dq`` (cooperator 1's x, y, then cooperator 2's...): the data's
+    likelihood of a correction is ``exp(-dq^T I dq / 2 + v^T dq)``.
+    """
+    joint.G = joint.offset_jac(r, u)
+    joint.prec = joint.theta_precision()
+    theta = joint.theta_from_offsets(off)
+    terms, jac, _ = joint.point(r, u, amp, theta)
+    H, _ = joint.normal(amp, theta, terms, jac)
+    F, S = theta.shape[:2]
+    nl = H.shape[1] - 3 * S
+    h_lt = H[:, :nl, nl:]
+    lam = 2.0 * (H[:, nl:, nl:] - np.swapaxes(h_lt, 1, 2) @ np.linalg.solve(H[:, :nl, :nl], h_lt))
+    lam = 0.5 * (lam + np.swapaxes(lam, 1, 2))
+    eta = np.einsum("fij,fj->fi", lam, theta.reshape(F, 3 * S))
+    for s in range(S):
+        lam[:, 3 * s:3 * s + 2, 3 * s:3 * s + 2] -= joint.prec[:, s, :2, :2]
+    qi = np.array([3 * s + c for s in range(S) for c in (0, 1)])
+    bi = np.arange(S) * 3 + 2
+    lqb = lam[:, qi][:, :, bi]
+    lbb = lam[:, bi][:, :, bi]
+    info = lam[:, qi][:, :, qi] - lqb @ np.linalg.solve(lbb, np.swapaxes(lqb, 1, 2))
+    vec = eta[:, qi] - np.einsum("fij,fj->fi", lqb, np.linalg.solve(lbb, eta[:, bi, None])[..., 0])
+    # linearisation and round-off can leave the difference slightly indefinite
+    w, v = np.linalg.eigh(0.5 * (info + np.swapaxes(info, 1, 2)))
+    info = np.einsum("fij,fj,fkj->fik", v, np.maximum(w, 0.0), v)
+    return info, vec
 
 
 def direct_task(fixed: dict, item):

@@ -75,6 +75,7 @@ __all__ = [
     "bistatic_delay_var_s2",
     "ego_pose_covariance",
     "hybrid_location_crb",
+    "calibrated_ego_pose",
     "with_pose_errors",
 ]
 
@@ -237,6 +238,58 @@ def ego_pose_covariance(targets_xy, radar_xy, unc: PoseUncertainty) -> np.ndarra
     perp = np.stack([-d[..., 1], d[..., 0]], -1)                   # rho t
     return (unc.position_std_m**2 * np.eye(2)
             + unc.heading_std_rad**2 * perp[..., :, None] * perp[..., None, :])
+
+
+def calibrated_ego_pose(ego_xy, heading_rad, coop_xy, info, vec, unc: PoseUncertainty):
+    """The ego's pose refined by what its cooperators' signals say about their positions.
+
+    A joint fit that calibrates each cooperator's position in the radar frame
+    (:class:`harness.localize.direct.DirectEstimates`: the likelihood of the correction
+    ``dq_s = b_s - b^_s``) measures, to first order,
+
+        dq_s = R(-h^) de + dh J b^_s - R(-h^) dc_s,
+
+    with ``de``, ``dh`` the ego's reported position and heading errors (reported minus true)
+    and ``dc_s`` cooperator s's own, ``N(0, s_p^2 I)``: each cooperator's V2V report is a
+    second, independent fix of the ego. The posterior mean of ``(de, dh)`` under the prior
+    ``N(0, diag(s_p^2, s_p^2, s_h^2))`` is taken off the reported pose.
+
+    Parameters
+    ----------
+    ego_xy : (F, 2); heading_rad : (F,); coop_xy : (F, S, 2)
+        The reported geometry (world frame, metres, radians).
+    info : (F, 2S, 2S); vec : (F, 2S)
+        The data's information (1/m^2) and information vector (1/m) on the corrections
+        ``dq`` (cooperator 1's x, y in the radar frame, then the next); zero: no evidence.
+    unc : PoseUncertainty
+
+    Returns
+    -------
+    ego_xy : (F, 2), heading_rad : (F,)
+        The refined pose; the reported one where there is no evidence or no pose error.
+    """
+    ego_xy = np.asarray(ego_xy, dtype=float)
+    heading = np.asarray(heading_rad, dtype=float)
+    coop_xy = np.asarray(coop_xy, dtype=float)
+    F, S = coop_xy.shape[:2]
+    info, vec = np.asarray(info, dtype=float), np.asarray(vec, dtype=float)
+    if info.shape != (F, 2 * S, 2 * S) or vec.shape != (F, 2 * S):
+        raise ValueError(f"info and vec must have shapes {(F, 2 * S, 2 * S)} and {(F, 2 * S)}, "
+                         f"got {info.shape} and {vec.shape}")
+    if S == 0 or (unc.position_std_m == 0 and unc.heading_std_rad == 0):
+        return ego_xy.copy(), heading.copy()
+    c, sn = np.cos(heading), np.sin(heading)
+    rot_t = np.stack([np.stack([c, sn], -1), np.stack([-sn, c], -1)], -2)  # R(-h^), (F, 2, 2)
+    b = np.einsum("fij,fsj->fsi", rot_t, coop_xy - ego_xy[:, None])  # b^_s in the radar frame
+    jb = np.stack([-b[..., 1], b[..., 0]], -1)
+    B = np.concatenate([np.broadcast_to(rot_t[:, None], (F, S, 2, 2)), jb[..., None]], -1).reshape(F, 2 * S, 3)
+    # the cooperators' own errors in the measurement: (s_p^2 I + I_data^-1)^-1 = I (I + s_p^2 I)^-1
+    a = np.linalg.inv(np.eye(2 * S) + unc.position_std_m**2 * info)
+    w_info, w_vec = info @ a, np.einsum("fij,fj->fi", a, vec)
+    prior = 1.0 / (np.array([unc.position_std_m] * 2 + [unc.heading_std_rad]) ** 2 + 1e-18)
+    lam = np.einsum("fki,fkl,flj->fij", B, w_info, B) + np.diag(prior)
+    x = np.linalg.solve(lam, np.einsum("fki,fk->fi", B, w_vec)[..., None])[..., 0]
+    return ego_xy - x[:, :2], heading - x[:, 2]
 
 
 def _inv2(m):
