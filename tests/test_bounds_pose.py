@@ -4,7 +4,6 @@ import numpy as np
 import pytest
 
 from harness.localize.bounds import (
-    _delay_nuisance,
     _inv_sym,
     location_crb,
     location_jacobians,
@@ -58,33 +57,64 @@ def test_without_pose_the_bounds_are_the_old_ones():
     ref = location_crb(tx, RADAR, COOPS[0], HEAD, amp2[:, 0], amp2[:, 1], codes[:, 0], codes[:, 1], bandwidth_hz=BW,
                        num_antennas=N, noise_var_mono=NV, noise_var_bi=NV, system="joint")
     np.testing.assert_allclose(a2.joint, np.sqrt(np.trace(ref, axis1=-2, axis2=-1)), rtol=1e-12)
-    # the Schur step itself is exact at zero variance
-    fim = param_fim(delay_bi_s(tx, RADAR, COOPS[0]), doa_rad(tx, RADAR, HEAD), amp2[:, 1], codes[:, 1],
-                    bandwidth_hz=BW, num_antennas=N, noise_var=NV)
-    np.testing.assert_array_equal(_delay_nuisance(fim, np.zeros((1, 3))), fim)
 
 
-def test_hybrid_fisher_matches_brute_force_over_location_and_delay_nuisance():
-    # Two targets seen by the bi-static system: the Fisher matrix over (x1, y1, x2, y2, d1, d2),
-    # the d's entering as tau_k + d_k with prior information 1 / v_k, inverted numerically.
-    # Same matrices, different algebra (Woodbury vs a 6x6 inverse): rounding only; 1e-9.
-    tx, vis, amp, codes = scene(k=2, systems=2)
-    coop = COOPS[0]
-    v = bistatic_delay_var_s2(tx, RADAR[None], coop[None], UNC)[0]
-    fim = param_fim(delay_bi_s(tx, RADAR, coop), doa_rad(tx, RADAR, HEAD), amp[:, 1], codes[:, 1], bandwidth_hz=BW,
-                    num_antennas=N, noise_var=NV)[0]
-    _, g = location_jacobians(tx, RADAR, coop, HEAD)
-    t = np.zeros((4, 6))  # d(tau1, th1, tau2, th2) / d(x1, y1, x2, y2, d1, d2)
-    t[0:2, 0:2], t[2:4, 2:4] = g[0, 0], g[0, 1]
-    t[0, 4] = t[2, 5] = 1.0
-    full = t.T @ fim @ t + np.diag([0, 0, 0, 0, 1 / v[0], 1 / v[1]])
-    inv = _inv_sym(full[None])[0]
-    want = np.sqrt([np.trace(inv[0:2, 0:2]), np.trace(inv[2:4, 2:4])])
-    got = bounds(tx, vis, amp, codes, UNC, coops=COOPS[:1])
-    np.testing.assert_allclose(got.rel_bi[0], want, rtol=1e-9)
-    # and the world-frame bound adds the ego's own pose covariance
+def _measurements(p, k, n_bi):
+    """(tau, theta) of every system and target as functions of the parameter vector
+    (x_1, y_1, ..., x_k, y_k, ego x, y, heading, per cooperator x, y, clock): the model the
+    bound's Jacobian (bounds._pose_jacobian) encodes, written out independently."""
+    x = p[: 2 * k].reshape(k, 2)
+    e, head = p[2 * k : 2 * k + 2], p[2 * k + 2]
+    th = doa_rad(x[None], e, head)[0]
+    out = [np.stack([delay_mono_s(x[None], e)[0], th], -1).ravel()]
+    for s in range(n_bi):
+        c, clock = p[2 * k + 3 + 3 * s : 2 * k + 5 + 3 * s], p[2 * k + 5 + 3 * s]
+        out.append(np.stack([delay_bi_s(x[None], e, c)[0] + clock, th], -1).ravel())
+    return out
+
+
+def test_pose_bound_matches_a_finite_difference_fisher_information():
+    # Three targets, the mono-static and two bi-static systems: the Bayesian information over
+    # (targets, ego position and heading, each cooperator's position and clock) from central
+    # differences of the measurement model, each system's (tau, theta) Fisher matrix, and the
+    # pose prior, inverted numerically. Central differences of smooth functions with a 1e-6
+    # step: relative error ~1e-9; 1e-6 allowed.
+    tx, vis, amp, codes = scene()
+    k, n_bi = 3, 2
+    p0 = np.concatenate([tx[0].ravel(), RADAR, [HEAD], COOPS[0], [0.0], COOPS[1], [0.0]])
+    steps = np.concatenate([np.full(2 * k + 2, 1e-6), [1e-8], [1e-6, 1e-6, 1e-15] * n_bi])
+    jac = [np.zeros((2 * k, p0.size)) for _ in range(1 + n_bi)]
+    for i, h in enumerate(steps):
+        up, dn = p0.copy(), p0.copy()
+        up[i] += h
+        dn[i] -= h
+        for s, (a, b) in enumerate(zip(_measurements(up, k, n_bi), _measurements(dn, k, n_bi))):
+            jac[s][:, i] = (a - b) / (2 * h)
+    info = np.diag(np.concatenate([np.zeros(2 * k), 1 / np.array([UNC.position_std_m**2] * 2 + [UNC.heading_std_rad**2]
+                                                              + [UNC.position_std_m**2] * 2 + [UNC.clock_std_s**2]
+                                                              + [UNC.position_std_m**2] * 2 + [UNC.clock_std_s**2])]))
+    for s in range(1 + n_bi):
+        tau = delay_mono_s(tx, RADAR) if s == 0 else delay_bi_s(tx, RADAR, COOPS[s - 1])
+        fim = param_fim(tau, doa_rad(tx, RADAR, HEAD), amp[:, s], codes[:, s], bandwidth_hz=BW, num_antennas=N,
+                        noise_var=NV)[0]
+        info += jac[s].T @ fim @ jac[s]
+    inv = _inv_sym(info[None])[0]
+    world = [np.trace(inv[2 * j : 2 * j + 2, 2 * j : 2 * j + 2]) for j in range(k)]
+    rel = []
+    for j in range(k):  # the target in the ego's frame, R(-h)(x_j - e), by differences too
+        f = lambda p: np.array([np.cos(p[2 * k + 2]) * (p[2 * j] - p[2 * k]) + np.sin(p[2 * k + 2]) * (p[2 * j + 1] - p[2 * k + 1]),  # noqa: E731,E501
+                                -np.sin(p[2 * k + 2]) * (p[2 * j] - p[2 * k]) + np.cos(p[2 * k + 2]) * (p[2 * j + 1] - p[2 * k + 1])])  # noqa: E501
+        a = np.stack([(f(p0 + h * np.eye(p0.size)[i]) - f(p0 - h * np.eye(p0.size)[i])) / (2 * h)
+                      for i, h in enumerate(steps)], 1)
+        rel.append(np.trace(a @ inv @ a.T))
+    got = bounds(tx, vis, amp, codes, UNC)
+    np.testing.assert_allclose(got.joint[0], np.sqrt(world), rtol=1e-6)
+    np.testing.assert_allclose(got.rel_joint[0], np.sqrt(rel), rtol=1e-6)
+    # the cooperators' reports fix the ego too: on the map below the relative bound plus the
+    # ego's own pose covariance, above the relative bound
     ego = np.trace(ego_pose_covariance(tx, RADAR[None], UNC), axis1=-2, axis2=-1)[0]
-    np.testing.assert_allclose(got.bi[0] ** 2, want**2 + ego, rtol=1e-9)
+    assert np.all(got.joint[0] ** 2 < got.rel_joint[0] ** 2 + ego)
+    assert np.all(got.joint[0] > got.rel_joint[0])
 
 
 def test_single_isolated_target_agrees_with_the_per_target_hybrid_bound():
@@ -103,7 +133,10 @@ def test_single_isolated_target_agrees_with_the_per_target_hybrid_bound():
     # two algebraic routes (information Schur complement vs covariance plus variance, 2x2
     # inverses of ~1e20-scaled entries): rounding at ~1e-12; 1e-9 allowed
     np.testing.assert_allclose(got.rel_joint[0, 0], np.sqrt(np.trace(rel[0, 0])), rtol=1e-9)
-    np.testing.assert_allclose(got.joint[0, 0], np.sqrt(np.trace(ab[0, 0])), rtol=1e-9)
+    # on the map the per-target bound adds the ego's pose covariance; the bound with the pose
+    # as a common nuisance also lets the cooperator's report fix the ego: lower, not higher
+    assert got.joint[0, 0] ** 2 <= np.trace(ab[0, 0]) * (1 + 1e-9)
+    assert got.joint[0, 0] > got.rel_joint[0, 0]
 
 
 def test_bound_grows_with_the_pose_spreads_and_the_clock_leaves_only_the_angle():
@@ -116,20 +149,23 @@ def test_bound_grows_with_the_pose_spreads_and_the_clock_leaves_only_the_angle()
         for name in ("bi", "joint", "rel_bi", "rel_joint", "mono"):
             series = np.array([getattr(r, name)[0] for r in res])  # (values, K)
             if name == "mono" and field == "clock_std_s":
-                np.testing.assert_array_equal(series, series[:1].repeat(len(values), 0))  # no clock in mono
+                np.testing.assert_allclose(series, series[:1].repeat(len(values), 0), rtol=1e-9)  # no clock in mono
                 continue
             assert np.all(np.diff(series, axis=0) > 0), (field, name, series)
         # the mono-static system is pose-free in the ego's frame
+        # (to 1e-5: the relative bound is a projection of the full inverse, whose ego-pose
+        # part is up to ~1e3 times larger at 1 m: cancellation costs digits)
         for r in res:
-            np.testing.assert_array_equal(r.rel_mono, base.rel_mono)
+            np.testing.assert_allclose(r.rel_mono, base.rel_mono, rtol=1e-5)
     # each cooperator's own variance: an extra cooperator's information helps, but less so with a poor clock
     good = bounds(tx, vis, amp, codes, PoseUncertainty(clock_std_s=0.1e-9))
     assert np.all(good.rel_joint < bounds(tx, vis[:, :2], amp[:, :2], codes[:, :2],
                                           PoseUncertainty(clock_std_s=0.1e-9)).rel_joint)
-    # A clock of 1 us (300 m of path): the bi-static delays carry no information, the bi-static
-    # systems only their angles, so the joint bound is that of mono plus the bi-static DOAs
-    # alone (for a target both see: below mono alone, not equal to it). The remaining delay
-    # information is 1/v ~ 1e12 s^-2 against ~1e22 without the clock: 1e-6 relative allowed.
+    # A clock of 1 us (300 m of path): each bi-static system's delays are known only up to
+    # their common offset (one clock per cooperator), so the joint bound is that of mono plus
+    # each bi-static system with that offset a free nuisance: its DOAs and its delay
+    # differences (for a target both see: below mono alone). The remaining information on the
+    # offset is 1/v ~ 1e12 s^-2 against ~1e22 without the clock: 1e-6 relative allowed.
     blind = bounds(tx, vis, amp, codes, PoseUncertainty(clock_std_s=1e-6))
     jm = param_fim(delay_mono_s(tx, RADAR), doa_rad(tx, RADAR, HEAD), amp[:, 0], codes[:, 0], bandwidth_hz=BW,
                    num_antennas=N, noise_var=NV)[0]
@@ -141,11 +177,11 @@ def test_bound_grows_with_the_pose_spreads_and_the_clock_leaves_only_the_angle()
         tau = delay_mono_s(tx, RADAR) if s == 0 else delay_bi_s(tx, RADAR, c)
         j = jm if s == 0 else param_fim(tau, doa_rad(tx, RADAR, HEAD), amp[:, s], codes[:, s], bandwidth_hz=BW,
                                         num_antennas=N, noise_var=NV)[0]
-        if s > 0:  # the delays as nuisances without a prior: the angles' Schur complement
-            d, a = np.arange(0, 6, 2), np.arange(1, 6, 2)
-            j_aa = j[np.ix_(a, a)] - j[np.ix_(a, d)] @ np.linalg.solve(j[np.ix_(d, d)], j[np.ix_(d, a)])
-            j = np.zeros((6, 6))
-            j[np.ix_(a, a)] = j_aa
+        if s > 0:  # a common delay offset without a prior: its Schur complement
+            e = np.zeros(6)
+            e[0::2] = 1.0
+            je = j @ e
+            j = j - np.outer(je, je) / (e @ je)
         gbd = np.zeros((6, 6))
         for k in range(3):
             gbd[2 * k : 2 * k + 2, 2 * k : 2 * k + 2] = g[k]
@@ -154,4 +190,4 @@ def test_bound_grows_with_the_pose_spreads_and_the_clock_leaves_only_the_angle()
     want = np.sqrt([np.trace(inv[2 * k : 2 * k + 2, 2 * k : 2 * k + 2]) for k in range(3)])
     np.testing.assert_allclose(blind.rel_joint[0], want, rtol=1e-6)
     assert np.all(blind.rel_joint[0] < base.rel_mono[0])
-    assert np.all(blind.rel_bi[0] > 100 * base.rel_bi[0])  # bi alone loses its range
+    assert np.all(blind.rel_bi[0] > 2 * base.rel_bi[0])  # bi alone keeps only range differences

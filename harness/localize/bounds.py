@@ -71,12 +71,19 @@ inverse; the bound on ``E|x_hat - x|^2`` is its trace (``crb_trace``).
 
 Pose and clock uncertainty (hybrid bound, :func:`system_location_bounds`)
 ------------------------------------------------------------------------
-A bi-static system measures ``tau_k + d_k`` with the pose nuisance ``d_k ~ N(0, v_k)``
-(:func:`harness.scene.pose.bistatic_delay_var_s2`). Adding the prior information ``1/v_k``
-on ``d_k`` to the Fisher matrix over (tau, theta, d) and taking the Schur complement of the
-d's gives ``J' = J - J E (E^T J E + V^-1)^-1 E^T J`` on (tau, theta), E selecting the
-delays; it is carried to location as above. That is the bound in the ego's frame; the
-world-frame bound adds the ego's own pose covariance to every target's block.
+The pose is a Gaussian nuisance common to a frame's targets: the ego's position ``e`` and
+heading ``h``, each cooperator's position ``c_s`` and clock offset ``b_s``, with the prior
+the reported geometry allows (``N(e^, s_p^2 I)``, ``N(h^, s_h^2)``, ``N(c^_s, s_p^2 I)``,
+``N(0, s_t^2)``, :mod:`harness.scene.pose`). Each system's (tau, theta) Fisher matrix is
+carried to the parameters (targets' world locations, e, h, every c_s and b_s) by the
+measurement model's Jacobian (the mono-static delay and every DOA move with the ego, a
+bi-static delay also with its cooperator and clock: :func:`_pose_jacobian`); the prior's
+information is added and the whole inverted (Van Trees' Bayesian information). The world
+bound of a target is its block of the inverse; the relative bound is that of the target in
+the ego's frame, ``R(-h)(x - e)``. Without pose spreads this is the CRB above, the same
+numbers (a zero PoseUncertainty takes that path). One frame's targets share the nuisance,
+so several targets calibrate a cooperator together and the cooperators' reports fix the
+ego: what the joint estimator does (:mod:`harness.localize.direct`).
 
 Scaling: all inverses equilibrate by the diagonal first (tau is in seconds: FIM entries
 ~1e20 s^-2 next to ~1e5 rad^-2), so the inversion error is set by the conditioning of
@@ -620,23 +627,6 @@ class LocationBounds(NamedTuple):
     rel_joint: np.ndarray
 
 
-def _delay_nuisance(fim: np.ndarray, var_s2: np.ndarray) -> np.ndarray:
-    """Information on (tau, theta) left when each measured delay is ``tau_k + d_k``,
-    ``d_k ~ N(0, v_k)`` independent: the Schur complement of the d's in the hybrid FIM.
-
-    ``J - J E (E^T J E + V^-1)^-1 E^T J`` written as
-    ``J - A (W E^T J E W + I)^-1 A^T`` with ``W = V^(1/2)``, ``A = J E W``: defined at
-    ``v = 0`` (gives ``J`` exactly), and the matrix solved is >= I, so well conditioned.
-    Shapes (F, 2K, 2K), (F, K).
-    """
-    k = fim.shape[-1] // 2
-    w = np.sqrt(var_s2)
-    a = fim[:, :, 0::2] * w[:, None, :]                       # J E W, (F, 2K, K)
-    m = a[:, 0::2, :] * w[:, :, None] + np.eye(k)             # W E^T J E W + I
-    out = fim - a @ np.linalg.solve(m, np.swapaxes(a, -1, -2))
-    return 0.5 * (out + np.swapaxes(out, -1, -2))
-
-
 def system_location_bounds(
     targets_xy, radar_xy, coops_xy, broadside_rad, amplitude, codes, visible,
     *,
@@ -652,18 +642,11 @@ def system_location_bounds(
     unknown, inter-target terms included); the joint bound adds all systems' location
     Fisher information over the union of their targets.
 
-    With ``pose``, the delay that bi-static system ``s`` measures for target ``k`` is
-    ``tau + d_{s,k}``, ``d_{s,k} ~ N(0, v_{s,k})`` with
-    ``v = bistatic_delay_var_s2(targets, radar, coop_s, pose)`` at the true geometry (the
-    cooperator's and the ego's position errors, the heading error on the baseline, the
-    clock: :mod:`harness.scene.pose`); the hybrid information on the system's (tau, theta)
-    is the Schur complement of the d's (:func:`_delay_nuisance`). The mono-static system is
-    pose-free in the ego's frame. That gives the relative (ego-frame) bound; the absolute
-    (world) one adds :func:`harness.scene.pose.ego_pose_covariance` (the same for every
-    system) to each target's 2x2 block. The nuisances are taken independent per target and
-    per system (as :func:`harness.scene.pose.hybrid_location_crb`), although one frame's
-    pose error is common to its targets: an estimator that calibrates it from several
-    targets can beat this bound.
+    With ``pose``, the pose is a Gaussian nuisance common to the frame's targets (the ego's
+    position and heading, each cooperator's position and clock; module docstring): the
+    Bayesian bound over the targets' locations with it, at the true geometry. The relative
+    bounds are those of the targets in the ego's true frame; the absolute ones on the map,
+    where the cooperators' reports also inform the ego's pose.
 
     Parameters
     ----------
@@ -693,8 +676,6 @@ def system_location_bounds(
         ``sqrt(trace)`` of each target's 2x2 location bound, metres; NaN where the
         system(s) do not see the target (or the geometry is singular).
     """
-    from harness.scene.pose import bistatic_delay_var_s2, ego_pose_covariance
-
     tx = np.array(targets_xy, dtype=float)
     vis = np.asarray(visible, dtype=bool)
     F, K = tx.shape[:2]
@@ -709,6 +690,7 @@ def system_location_bounds(
     dummy = radar[:, None] + ahead[None, :, :1] * np.stack([np.cos(b), np.sin(b)], -1)[:, None]
     tx = np.where(anyv[..., None], tx, dummy)
     fims = []
+    n_bi = vis.shape[1] - 1
     for s in range(vis.shape[1]):
         coop = coops[:, max(s - 1, 0)]
         coop = np.where(np.isfinite(coop), coop, radar + 1.0)
@@ -721,9 +703,13 @@ def system_location_bounds(
                             singular="zero", mask=vis[:, s])
         scale = np.tile(np.array([df, 1.0]), K)
         fim = fim * scale[:, None] * scale[None, :] * (2.0 / float(noise_var))
-        if with_pose and s > 0:
-            fim = _delay_nuisance(fim, bistatic_delay_var_s2(tx, radar, coop, pose))
-        fims.append(_block_congruence(fim, g))
+        if with_pose:
+            jac = _pose_jacobian(tx, radar, coop, g, s, n_bi)
+            fims.append(np.einsum("fip,fij,fjq->fpq", jac, fim, jac, optimize=True))
+        else:
+            fims.append(_block_congruence(fim, g))
+    if with_pose:
+        return _pose_bounds(fims, vis, tx, radar, pose)
 
     def traces(fim, seen):
         # targets without information get a unit placeholder, then NaN
@@ -736,10 +722,78 @@ def system_location_bounds(
         return np.where(seen & np.isfinite(out), out, np.nan)
 
     seen = (vis[:, 0], vis[:, 1], anyv)
-    rel = [traces(fim, v) for fim, v in zip((fims[0], fims[1], sum(fims)), seen)]
-    ego_tr = crb_trace(ego_pose_covariance(tx, radar, pose)) if with_pose else None
-    absolute = [root(tr if ego_tr is None else tr + ego_tr, v) for tr, v in zip(rel, seen)]
-    return LocationBounds(*absolute, *(root(tr, v) for tr, v in zip(rel, seen)))
+    rel = [root(traces(fim, v), v) for fim, v in zip((fims[0], fims[1], sum(fims)), seen)]
+    return LocationBounds(*rel, *rel)
+
+
+def _pose_jacobian(tx, radar, coop, g, s: int, n_bi: int) -> np.ndarray:
+    """d (tau_k, theta_k) of system s / d (targets, ego position, heading, each cooperator's position and clock).
+
+    Shape (F, 2K, 2K + 3 + 3 n_bi); columns: x_1, y_1, ..., x_K, y_K, the ego's x, y and
+    heading, then per cooperator x, y and clock offset; ``g`` (F, K, 2, 2) the system's
+    Jacobian in the targets (:func:`_geometry`). Everything is a function of the true world
+    geometry: the delays of the target and ego legs move with the ego, the DOA with the
+    ego and its heading, a bi-static delay with its cooperator's position and clock.
+    """
+    F, K = tx.shape[:2]
+    P = 2 * K + 3 + 3 * n_bi
+    jac = np.zeros((F, K, 2, P))
+    kk = np.arange(K)
+    jac5 = jac[..., :2 * K].reshape(F, K, 2, K, 2)
+    jac5[:, kk, :, kk, :] = np.moveaxis(g, 1, 0)
+    jac[..., :2 * K] = jac5.reshape(F, K, 2, 2 * K)
+    d_r = tx - radar[:, None]
+    e_r = d_r / np.linalg.norm(d_r, axis=-1, keepdims=True)
+    jac[:, :, 1, 2 * K:2 * K + 2] = -g[:, :, 1]  # the DOA: of x - e
+    jac[:, :, 1, 2 * K + 2] = -1.0  # and less the heading
+    if s == 0:
+        jac[:, :, 0, 2 * K:2 * K + 2] = -g[:, :, 0]
+    else:
+        e_b = (coop - radar) / np.maximum(np.linalg.norm(coop - radar, axis=-1, keepdims=True), 1e-9)
+        d_c = tx - coop[:, None]
+        e_c = d_c / np.linalg.norm(d_c, axis=-1, keepdims=True)
+        c = 2 * K + 3 + 3 * (s - 1)
+        jac[:, :, 0, 2 * K:2 * K + 2] = (-e_r + e_b[:, None]) / SPEED_OF_LIGHT_M_S
+        jac[:, :, 0, c:c + 2] = -(e_c + e_b[:, None]) / SPEED_OF_LIGHT_M_S
+        jac[:, :, 0, c + 2] = 1.0
+    return jac.reshape(F, 2 * K, P)
+
+
+def _pose_bounds(fims, vis, tx, radar, pose) -> LocationBounds:
+    """:class:`LocationBounds` with the pose as a Gaussian nuisance, from each system's FIM
+    over (targets, ego pose, cooperators' positions and clocks) (:func:`_pose_jacobian`).
+
+    The Bayesian information adds the pose prior (the ego's reported position and heading,
+    each cooperator's reported position: ``s_p^2``, ``s_h^2``; each clock ``s_t^2``); a spread
+    of 0 holds that parameter (a precision far above the data's). The world bound of target
+    k is its block of the inverse; the relative bound is that of ``R(-h)(x_k - e)``, the
+    target in the ego's frame.
+    """
+    F, K = tx.shape[:2]
+    P = fims[0].shape[-1]
+    n_bi = (P - 2 * K - 3) // 3
+    var = np.array([pose.position_std_m**2] * 2 + [pose.heading_std_rad**2]
+                   + [pose.position_std_m**2, pose.position_std_m**2, pose.clock_std_s**2] * n_bi)
+    floor = np.array([1e-18] * 3 + [1e-18, 1e-18, 1e-36] * n_bi)  # m^2, rad^2, s^2: ~1e-9 of a bound
+    prior = np.diag(np.concatenate([np.zeros(2 * K), 1.0 / (var + floor)]))
+    d_r = tx - radar[:, None]
+    rel_jac = np.zeros((F, K, 2, P))  # d R(-h)(x_k - e), in world-aligned axes
+    kk = np.arange(K)
+    rel_jac[:, kk, 0, 2 * kk] = 1.0
+    rel_jac[:, kk, 1, 2 * kk + 1] = 1.0
+    rel_jac[:, :, 0, 2 * K] = rel_jac[:, :, 1, 2 * K + 1] = -1.0
+    rel_jac[:, :, :, 2 * K + 2] = -np.stack([-d_r[..., 1], d_r[..., 0]], -1)
+
+    def bounds(fim, seen):
+        unseen = np.concatenate([np.repeat(~seen, 2, axis=1), np.zeros((F, P - 2 * K), bool)], axis=1)
+        inv = _inv_sym(fim + prior + unseen[:, :, None] * np.eye(P))
+        world = crb_trace(_diag_blocks(inv[:, :2 * K, :2 * K], K))
+        rel = np.einsum("fkap,fpq,fkaq->fk", rel_jac, inv, rel_jac, optimize=True)
+        root = lambda t: np.where(seen & np.isfinite(t), np.sqrt(np.maximum(t, 0.0)), np.nan)  # noqa: E731
+        return root(world), root(rel)
+
+    out = [bounds(fim, v) for fim, v in zip((fims[0], fims[1], sum(fims)), (vis[:, 0], vis[:, 1], vis.any(1)))]
+    return LocationBounds(*(w for w, _ in out), *(r for _, r in out))
 
 
 def system_location_crbs(

@@ -289,7 +289,16 @@ def calibrated_ego_pose(ego_xy, heading_rad, coop_xy, info, vec, unc: PoseUncert
     prior = 1.0 / (np.array([unc.position_std_m] * 2 + [unc.heading_std_rad]) ** 2 + 1e-18)
     lam = np.einsum("fki,fkl,flj->fij", B, w_info, B) + np.diag(prior)
     x = np.linalg.solve(lam, np.einsum("fki,fk->fi", B, w_vec)[..., None])[..., 0]
+    # A correction the prior makes implausible (beyond its 1e-3 chi-square point, 3 dof) is a
+    # calibration gone wrong (e.g. one fitted target that is two vehicles, one per system):
+    # keep the reported pose there.
+    wild = np.einsum("fi,i,fi->f", x, prior, x) > _CORRECTION_GATE
+    x[wild] = 0.0
     return ego_xy - x[:, :2], heading - x[:, 2]
+
+
+#: 1e-3 point of a chi-square of 3 dof: the largest ego-pose correction :func:`calibrated_ego_pose` accepts.
+_CORRECTION_GATE = 16.27
 
 
 def _inv2(m):
