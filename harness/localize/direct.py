@@ -209,8 +209,8 @@ class _Joint:
         cov[..., :2, :2] = (2 * self.pose.position_std_m**2 * np.eye(2)
                             + self.pose.heading_std_rad**2 * base2[..., None, None] * n[..., :, None] * n[..., None, :])
         cov[..., 2, 2] = self.pose.clock_std_s**2 * self.df[1:] ** 2
-        # a component the pose leaves exact is held (nearly) fixed: 0.1 mm, 1e-7 of a delay cell
-        cov += np.diag([1e-8, 1e-8, 1e-14])
+        # a component the pose leaves exact is held (nearly) fixed: 0.1 mm, 1 mm of path
+        cov += np.diag([1e-8, 1e-8, 1e-10])
         return np.linalg.inv(cov)
 
     def theta_from_offsets(self, off):
@@ -346,8 +346,11 @@ class _Joint:
             H, grad = sub.normal(amps, ths, ts, js)
             n_par = H.shape[-1]
             diag = np.diagonal(H, axis1=1, axis2=2).copy()
-            H.reshape(len(going), -1)[:, :: n_par + 1] += (lams[:, None] * diag + 1e-12 * diag.max(1, keepdims=True)
-                                                           + 1e-300)
+            # the floor keeps a parameter without information (a zero amplitude) solvable; it is
+            # scaled by the targets' parameters, not the calibration's, whose prior precision is
+            # huge where the pose leaves a component exact
+            floor = 1e-12 * diag[:, :(geo + 2) * K].max(1, keepdims=True)
+            H.reshape(len(going), -1)[:, :: n_par + 1] += lams[:, None] * diag + floor + 1e-300
             step = np.linalg.solve(H, grad[..., None])[..., 0]
             predicted = np.einsum("fi,fi->f", grad, step) + lams * np.einsum("fi,fi,fi->f", diag, step, step)
             done = (predicted <= rtol * np.abs(costs)) & (lams <= 1e-3)
