@@ -70,3 +70,33 @@ def test_joint_fit_calibrates_the_cooperator_and_moves_the_ego_toward_the_truth(
     err_cal = np.sum((np.sort(world[..., 0], 1) - np.sort(targets[:, 0]))**2, 1).mean()
     err_rep = np.sum((np.sort(est.xy_m[..., 0], 1) - np.sort(targets[:, 0]))**2, 1).mean()
     assert err_cal < 0.75 * err_rep
+
+
+def test_calibration_that_contradicts_the_reported_geometry_is_refused():
+    # Data consistent with the prior pass the innovation test (chi-square of 2 dof at 1e-3:
+    # at most ~0.1 % refused, asserted below 0.5 % of 4,000); a calibration 1 m off with
+    # 0.1 m spreads (a fit pulled by a wrong target) leaves the reported pose.
+    from harness.scene.pose import _inconsistent
+
+    rng = np.random.default_rng(6)
+    F, s = 4000, 0.1
+    unc = PoseUncertainty(position_std_m=s, heading_std_rad=np.radians(0.2))
+    coop = np.array([20.0, 5.0])
+    ego_rep = s * rng.standard_normal((F, 2))
+    coop_rep = coop + s * rng.standard_normal((F, 2))
+    head_rep = unc.heading_std_rad * rng.standard_normal(F)  # the true heading is 0
+    c, sn = np.cos(head_rep), np.sin(head_rep)
+    b_true = coop  # the cooperator in the true radar frame
+    b_rep = np.stack([c * (coop_rep - ego_rep)[:, 0] + sn * (coop_rep - ego_rep)[:, 1],
+                      -sn * (coop_rep - ego_rep)[:, 0] + c * (coop_rep - ego_rep)[:, 1]], -1)
+    info = np.broadcast_to(np.diag([1e4, 1e4]), (F, 2, 2))  # 1 cm of calibration noise
+    dq = b_true - b_rep + 0.01 * rng.standard_normal((F, 2))
+    vec = np.einsum("fij,fj->fi", info, dq)
+    xy, _ = calibrated_ego_pose(ego_rep, head_rep, coop_rep[:, None], info, vec, unc)
+    refused = np.all(xy == ego_rep, axis=1)
+    assert refused.mean() < 5e-3
+    bad = vec + np.einsum("fij,j->fi", info, np.array([1.0, 0.0]))
+    xy_bad, head_bad = calibrated_ego_pose(ego_rep, head_rep, coop_rep[:, None], info, bad, unc)
+    np.testing.assert_array_equal(xy_bad, ego_rep)
+    np.testing.assert_array_equal(head_bad, head_rep)
+    assert not _inconsistent(np.zeros((1, 2, 2)), np.zeros((1, 2)), np.zeros((1, 2, 3)), np.ones(3), 0.01).any()

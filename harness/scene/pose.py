@@ -289,12 +289,32 @@ def calibrated_ego_pose(ego_xy, heading_rad, coop_xy, info, vec, unc: PoseUncert
     prior = 1.0 / (np.array([unc.position_std_m] * 2 + [unc.heading_std_rad]) ** 2 + 1e-18)
     lam = np.einsum("fki,fkl,flj->fij", B, w_info, B) + np.diag(prior)
     x = np.linalg.solve(lam, np.einsum("fki,fk->fi", B, w_vec)[..., None])[..., 0]
-    # A correction the prior makes implausible (beyond its 1e-3 chi-square point, 3 dof) is a
-    # calibration gone wrong (e.g. one fitted target that is two vehicles, one per system):
-    # keep the reported pose there.
+    # A calibration gone wrong (e.g. one fitted target that is two vehicles, one per system)
+    # shows as a correction the prior makes implausible, or as data that disagree with the
+    # reported geometry beyond their own spread: keep the reported pose there.
     wild = np.einsum("fi,i,fi->f", x, prior, x) > _CORRECTION_GATE
+    wild |= _inconsistent(info, vec, B, 1.0 / prior, unc.position_std_m**2)
     x[wild] = 0.0
     return ego_xy - x[:, :2], heading - x[:, 2]
+
+
+def _inconsistent(info, vec, B, prior_var, coop_var, pfa: float = 1e-3) -> np.ndarray:
+    """Frames (F,) whose calibration data disagree with the reported geometry: the normalised
+    innovation squared of the data's estimate of ``dq`` against its prior spread
+    ``B P B^T + s_p^2 I`` beyond the ``pfa`` point of a chi-square of as many dof as the data
+    inform (directions without information are left out)."""
+    from scipy.stats import chi2
+
+    w, v = np.linalg.eigh(info)
+    keep = w > 1e-9 * np.maximum(w.max(-1, keepdims=True), 1e-300)
+    proj = np.einsum("fij,fi->fj", v, vec)  # v^T vec
+    m = np.where(keep, proj / np.where(keep, w, 1.0), 0.0)
+    var = np.where(keep, 1.0 / np.where(keep, w, 1.0), 1e30)
+    prior_q = np.einsum("fki,i,fli->fkl", B, prior_var, B) + coop_var * np.eye(B.shape[1])
+    M = np.einsum("fik,fkl,flj->fij", np.swapaxes(v, 1, 2), prior_q, v) + var[:, :, None] * np.eye(B.shape[1])
+    nis = np.einsum("fi,fi->f", m, np.linalg.solve(M, m[..., None])[..., 0])
+    dof = keep.sum(-1)
+    return (dof > 0) & (nis > chi2.isf(pfa, np.maximum(dof, 1)))
 
 
 #: 1e-3 point of a chi-square of 3 dof: the largest ego-pose correction :func:`calibrated_ego_pose` accepts.
