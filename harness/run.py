@@ -559,6 +559,7 @@ def _finish_detected(job: _Job, *, scenario: Scenario, options: LocalizerOptions
     believed = [batch.reported_ego_xy_m.copy(), batch.reported_ego_heading_rad.copy()]  # coop's ego pose
     period = scenario.radar.code_length / bw
     prior = (EchoPrior.from_link_budget(scenario.link_budget) if options.fold_prior == "radar_equation" else None)
+    noise_floor = 1.0 / (N * scenario.radar.code_length)  # |a|^2 / sigma^2 of an amplitude fitted to noise
     with profile("localization"):
         for name, idx, _, e in _task_results(job, profile):
             if name == "coop":
@@ -572,7 +573,7 @@ def _finish_detected(job: _Job, *, scenario: Scenario, options: LocalizerOptions
                                         broadside_rad=batch.reported_ego_heading_rad[idx],
                                         unambiguous_range_m=0.5 * SPEED_OF_LIGHT_M_S * period,
                                         max_echo_range_m=scenario.radar.max_echo_range_m, prior=prior,
-                                        noise_floor=1.0 / (N * scenario.radar.code_length))
+                                        noise_floor=noise_floor)
                 xy, believed[0][idx], believed[1][idx] = _direct_world(batch, idx, e, pose_unc)
                 direct_xy[idx] = np.where(far[..., None], np.nan, xy)
                 continue
@@ -584,7 +585,7 @@ def _finish_detected(job: _Job, *, scenario: Scenario, options: LocalizerOptions
             # Echoes from beyond the window that a single system cannot place: the nearest fold
             # only where the power the radar equation predicts there makes it the likelier one.
             kw = dict(period_s=period, max_echo_range_m=scenario.radar.max_echo_range_m, prior=prior,
-                      noise_floor=1.0 / (N * scenario.radar.code_length))
+                      noise_floor=noise_floor)
             d, th, a, nv, cnt = arrays["mono"]
             _drop_detections(arrays["mono"], mono_ghosts(d, np.abs(a) ** 2 / nv[:, None], **kw))
             d, th, a, nv, cnt = arrays["bi"]

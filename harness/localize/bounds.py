@@ -717,13 +717,15 @@ def system_location_bounds(
         inv = _inv_sym(fim + d[:, :, None] * np.eye(2 * K))
         return crb_trace(_diag_blocks(inv, K))
 
-    def root(tr, seen):
-        out = np.sqrt(np.maximum(tr, 0.0))
-        return np.where(seen & np.isfinite(out), out, np.nan)
-
     seen = (vis[:, 0], vis[:, 1], anyv)
-    rel = [root(traces(fim, v), v) for fim, v in zip((fims[0], fims[1], sum(fims)), seen)]
+    rel = [_root(traces(fim, v), v) for fim, v in zip((fims[0], fims[1], sum(fims)), seen)]
     return LocationBounds(*rel, *rel)
+
+
+def _root(trace, seen):
+    """``sqrt(trace)`` of the seen targets' bounds, NaN elsewhere and where singular."""
+    out = np.sqrt(np.maximum(trace, 0.0))
+    return np.where(seen & np.isfinite(out), out, np.nan)
 
 
 def _pose_jacobian(tx, radar, coop, g, s: int, n_bi: int) -> np.ndarray:
@@ -789,8 +791,7 @@ def _pose_bounds(fims, vis, tx, radar, pose) -> LocationBounds:
         inv = _inv_sym(fim + prior + unseen[:, :, None] * np.eye(P))
         world = crb_trace(_diag_blocks(inv[:, :2 * K, :2 * K], K))
         rel = np.einsum("fkap,fpq,fkaq->fk", rel_jac, inv, rel_jac, optimize=True)
-        root = lambda t: np.where(seen & np.isfinite(t), np.sqrt(np.maximum(t, 0.0)), np.nan)  # noqa: E731
-        return root(world), root(rel)
+        return _root(world, seen), _root(rel, seen)
 
     out = [bounds(fim, v) for fim, v in zip((fims[0], fims[1], sum(fims)), (vis[:, 0], vis[:, 1], vis.any(1)))]
     return LocationBounds(*(w for w, _ in out), *(r for _, r in out))

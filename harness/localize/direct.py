@@ -61,7 +61,7 @@ from harness.localize.parallel import peak_rss_mb
 from harness.localize.geometry import radar_to_world, world_to_radar
 from harness.radar.signal import cis_powers, weighted_grams
 from harness.radar.waveform import SPEED_OF_LIGHT_M_S, code_spectrum
-from harness.scene.pose import PoseUncertainty, bistatic_delay_var_s2
+from harness.scene.pose import PoseUncertainty, baseline_covariance
 
 __all__ = ["DirectEstimates", "direct_estimate", "direct_task", "search_threshold", "direct_block_frames"]
 
@@ -202,12 +202,8 @@ class _Joint:
     def theta_precision(self):
         """Prior precision of theta (F, S, 3, 3): both vehicles' position errors and the heading
         error move the cooperator in the radar frame (``S_b``), the clock shifts the delay."""
-        q = self.q
-        base2 = np.sum(q**2, -1)
-        n = np.stack([-q[..., 1], q[..., 0]], -1) / np.sqrt(np.maximum(base2, 1e-18))[..., None]
-        cov = np.zeros(q.shape[:2] + (3, 3))
-        cov[..., :2, :2] = (2 * self.pose.position_std_m**2 * np.eye(2)
-                            + self.pose.heading_std_rad**2 * base2[..., None, None] * n[..., :, None] * n[..., None, :])
+        cov = np.zeros(self.q.shape[:2] + (3, 3))
+        cov[..., :2, :2] = baseline_covariance(self.q, self.pose)
         cov[..., 2, 2] = self.pose.clock_std_s**2 * self.df[1:] ** 2
         # a component the pose leaves exact is held (nearly) fixed: 0.1 mm, 1 mm of path
         cov += np.diag([1e-8, 1e-8, 1e-10])

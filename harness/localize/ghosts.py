@@ -32,7 +32,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["EchoPrior", "nearest_fold_likelier", "DEFAULT_OCCLUSION"]
+from harness.localize.geometry import SPEED_OF_LIGHT_M_S, bistatic_location, radar_to_world
+
+__all__ = ["EchoPrior", "nearest_fold_likelier", "mono_ghosts", "bistatic_ghosts", "joint_ghosts",
+           "DEFAULT_OCCLUSION"]
 
 #: Prior probability that a system does not see a target the other systems see (a leg blocked).
 DEFAULT_OCCLUSION = 0.2
@@ -135,8 +138,6 @@ def mono_ghosts(delay_s, power, *, period_s: float, max_echo_range_m: float, pri
     fitted ``|a|^2 / sigma^2``; folds are ``delay + j period_s`` out to ``max_echo_range_m``.
     NaN delays (no detection) are not ghosts.
     """
-    from harness.localize.geometry import SPEED_OF_LIGHT_M_S
-
     r0 = 0.5 * SPEED_OF_LIGHT_M_S * np.asarray(delay_s, dtype=float)
     r_u = 0.5 * SPEED_OF_LIGHT_M_S * period_s
     r = r0[..., None] + r_u * np.arange(_folds(max_echo_range_m, r_u))
@@ -156,8 +157,6 @@ def bistatic_ghosts(delay_s, doa_rad, power, *, radar_xy, coop_xy, broadside_rad
     (:func:`harness.localize.geometry.bistatic_location`); ``radar_xy``, ``coop_xy`` (F, 2)
     and ``broadside_rad`` (F,) the reported geometry.
     """
-    from harness.localize.geometry import SPEED_OF_LIGHT_M_S, bistatic_location
-
     d0 = np.asarray(delay_s, dtype=float)
     th = np.asarray(doa_rad, dtype=float)
     radar_xy, coop_xy = np.asarray(radar_xy, float), np.asarray(coop_xy, float)
@@ -191,8 +190,6 @@ def joint_ghosts(range_m, doa_rad, power, *, radar_xy, coop_xy, broadside_rad, u
         The mono-static window's length in range; folds are ``range + j R``.
     noise_floor : float or (S + 1,)
     """
-    from harness.localize.geometry import radar_to_world
-
     r0 = np.asarray(range_m, dtype=float)
     th = np.asarray(doa_rad, dtype=float)
     J = _folds(max_echo_range_m, unambiguous_range_m)

@@ -73,6 +73,7 @@ __all__ = [
     "PoseErrors",
     "draw_pose_errors",
     "bistatic_delay_var_s2",
+    "baseline_covariance",
     "ego_pose_covariance",
     "hybrid_location_crb",
     "calibrated_ego_pose",
@@ -225,6 +226,20 @@ def bistatic_delay_var_s2(targets_xy, radar_xy, coop_xy, unc: PoseUncertainty) -
     gn = np.sum(g * n, axis=-1)
     var = 2 * unc.position_std_m**2 * np.sum(g**2, axis=-1) + unc.heading_std_rad**2 * base2 * gn**2
     return var + unc.clock_std_s**2
+
+
+def baseline_covariance(baseline_xy, unc: PoseUncertainty) -> np.ndarray:
+    """``S_b``, the covariance of a cooperator's believed position relative to the ego, (..., 2, 2), m^2.
+
+    ``2 s_p^2 I + s_h^2 |b|^2 n n^T`` (module docstring): both vehicles' position errors and
+    the heading error across the baseline ``b`` (..., 2), ``n`` its unit normal. The same
+    matrix as in :func:`bistatic_delay_var_s2`, which projects it on the delay's gradient.
+    """
+    b = np.asarray(baseline_xy, dtype=float)
+    base2 = np.sum(b**2, -1)
+    n = np.stack([-b[..., 1], b[..., 0]], -1) / np.sqrt(np.maximum(base2, 1e-18))[..., None]
+    return (2 * unc.position_std_m**2 * np.eye(2)
+            + unc.heading_std_rad**2 * base2[..., None, None] * n[..., :, None] * n[..., None, :])
 
 
 def ego_pose_covariance(targets_xy, radar_xy, unc: PoseUncertainty) -> np.ndarray:
