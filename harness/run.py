@@ -233,7 +233,7 @@ def start_frames(batch: FrameBatch, *, scenario: Scenario, options: LocalizerOpt
         # bi-static frames only where there is a cooperator.
         for name, col in (("mono", 0), ("bi", 1)):
             idx = np.arange(F) if col == 0 else np.flatnonzero(batch.coop_id != "")
-            step = block_frames(options.max_targets)
+            step = block_frames(options.max_targets, detection="cfar")
             for i in range(0, idx.size, step):
                 f = idx[i : i + step]
                 tasks.append(("est", name, f, None, (y_all[f, col], codes[f, col])))
@@ -242,11 +242,15 @@ def start_frames(batch: FrameBatch, *, scenario: Scenario, options: LocalizerOpt
         # with cfar it searches every frame with a cooperator, as the bi-static system does.
         has_coop = (batch.coop_id != "") & (True if cfar else batch.visible_bi.any(1))  # where coop is reported
         k_union = np.where(has_coop, options.max_targets if cfar else coop_truth(batch).sum(1), 0)
+        # delay windows the cfar search covers (direct_estimate's search_range_m)
+        r_unamb = SPEED_OF_LIGHT_M_S * L / (2.0 * bw)
+        folds = max(1, int(np.ceil(radar.max_echo_range_m / r_unamb - 0.01))) if cfar else 1
         # The localizer knows only the reported geometry (harness.scene.pose).
         for (k, s_f), idx in _groups(k_union, batch.num_coops):
             if k == 0 or s_f == 0:
                 continue
-            step = direct_block_frames(int(k), 1 + s_f)
+            step = direct_block_frames(int(k), 1 + s_f, detection=options.detection, grid=options.grid,
+                                       folds=folds)
             for i in range(0, idx.size, step):
                 f = idx[i : i + step]
                 tasks.append(("direct", "coop", f, int(k), (list(y_all[f, : 1 + s_f].swapaxes(0, 1)),

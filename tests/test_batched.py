@@ -115,3 +115,32 @@ def test_large_k_blocks_are_smaller_and_change_nothing(monkeypatch):
     for name in ("delay_s", "doa_rad", "amplitude", "noise_var"):
         np.testing.assert_array_equal(getattr(batched, name), np.concatenate([getattr(s, name) for s in single]),
                                       err_msg=name)
+
+
+def test_cfar_fits_grouped_by_memory_change_nothing(monkeypatch):
+    # A CFAR block is large (its counts are mostly below the cap) and its joint fits run in
+    # groups of frames of bounded memory; every step is per frame, so groups of one frame
+    # give the same bytes as one group of all.
+    import harness.localize.direct as D
+    import harness.localize.estimate as E
+    from harness.scene.pose import PoseUncertainty
+
+    y_mono, y_bi, codes = _batch(12, seed=24)  # 48 frames, 0 to 30 dB
+    bw = SETUP.waveform.bandwidth_hz
+    pose = PoseUncertainty(position_std_m=0.1, heading_std_rad=np.radians(0.2), clock_std_s=0.3e-9)
+    kw = dict(bandwidth_hz=bw, radar_xy=SETUP.radar_xy, coop_xy=np.array([SETUP.coop_xy]), detection="cfar",
+              max_targets=6, pose=pose)
+
+    def run():
+        return (D.direct_estimate([y_mono, y_bi], list(codes), **kw),
+                E.estimate(y_mono, codes[0], bandwidth_hz=bw, detection="cfar", max_targets=6, workers=1))
+
+    grouped_d, grouped_e = run()
+    assert grouped_d.count.max() >= 2 and grouped_e.count.max() >= 2  # joint fits happened
+    monkeypatch.setattr(D, "_FIT_BYTES", 1)
+    monkeypatch.setattr(E, "FIT_BYTES", 1)
+    single_d, single_e = run()
+    for name in ("xy_m", "amplitude", "noise_var", "count", "calibration_info"):
+        np.testing.assert_array_equal(getattr(grouped_d, name), getattr(single_d, name), err_msg=name)
+    for name in ("delay_s", "doa_rad", "amplitude", "noise_var", "count"):
+        np.testing.assert_array_equal(getattr(grouped_e, name), getattr(single_e, name), err_msg=name)

@@ -75,16 +75,48 @@ _REDETECT_RATIO = 30.0
 _SINGLE_ITERATIONS = 20
 
 
-def direct_block_frames(num_targets: int, num_systems: int = 2) -> int:
+#: Bytes of Gauss-Newton matrices one joint fit holds at a time (:func:`_fit`): a block's
+#: frames are fitted in groups below it, so crowded frames do not need small blocks.
+_FIT_BYTES = 48 * 2**20
+#: Bytes of a CFAR block's cell maps (:func:`_bi_cell_maps`, 12 bytes per polar cell and
+#: cooperator: 144 KiB a frame at the defaults, three windows of 128 x 32 cells).
+_SEARCH_BYTES = 96 * 2**20
+#: Frames per CFAR block at most: beyond, the per-call overhead is already amortised
+#: (rush_hour's frames, one process: 139, 250, 378 and 374 frames/s at 31, 128, 512 and 2048).
+CFAR_BLOCK = 512
+
+
+def direct_block_frames(num_targets: int, num_systems: int = 2, *, detection: str = "known",
+                        grid: tuple[int, int] | None = None, folds: int = 3) -> int:
     """Frames per block of :func:`direct_estimate` for K targets and S + 1 systems.
 
-    :func:`harness.localize.estimate.block_frames` of ``(S + 1) K`` targets: the joint fits'
-    normal matrices grow as K^2 per frame. Blocks sized by those matrices alone (32 MiB of
-    them: 256 frames at K = 10 and 213 at K = 20 instead of 125 and 31) were no faster with
-    the joint re-fits (interleaved, one process: 0.92x and 0.93x) and held 160 MiB per
-    block at K = 20.
+    ``"known"``: :func:`harness.localize.estimate.block_frames` of ``(S + 1) K`` targets: the
+    joint fits' normal matrices grow as K^2 per frame. ``"cfar"``: K is only the cap and most
+    frames stop far below it, so the block is sized by the search's cell maps of ``folds``
+    windows of ``grid`` (default the ``nomp`` grid), at most :data:`CFAR_BLOCK`; the fits
+    within go in groups of bounded memory whatever the counts (:func:`_fit`).
     """
-    return block_frames(max(int(num_targets), 1) * max(int(num_systems), 1))
+    if detection != "cfar":
+        return block_frames(max(int(num_targets), 1) * max(int(num_systems), 1))
+    m_tau, m_theta = DEFAULT_GRID["nomp"] if grid is None else grid
+    per_frame = 12 * max(int(folds), 1) * m_tau * m_theta * max(int(num_systems) - 1, 1)
+    return int(max(16, min(CFAR_BLOCK, _SEARCH_BYTES // per_frame)))
+
+
+def _fit(joint: "_Joint", r, u, amp, off, *, iterations: int):
+    """``joint.lm`` in groups of frames whose normal matrices stay within :data:`_FIT_BYTES`.
+
+    Every step of the fit is per frame, so the groups change nothing but the memory.
+    """
+    F, n_sys, K = amp.shape
+    P = 2 * n_sys + 2 + (n_sys - 1 if joint.fits_offsets else 0)
+    step = max(1, _FIT_BYTES // (32 * (P * K) ** 2))  # the 5-D matrix, its square copy, the solve's
+    if F <= step:
+        return joint.lm(r, u, amp, off, iterations=iterations)
+    parts = [joint.take(np.arange(i, min(F, i + step))).lm(r[i:i + step], u[i:i + step], amp[i:i + step],
+                                                           off[i:i + step], iterations=iterations)
+             for i in range(0, F, step)]
+    return tuple(np.concatenate(x) for x in zip(*parts))
 
 
 @dataclass(frozen=True)
@@ -706,7 +738,7 @@ def direct_estimate(
     nv_out = np.zeros((F, n_sys))
     count = np.zeros(F, dtype=np.int64)
     info, vec = np.zeros((F, 2 * (n_sys - 1), 2 * (n_sys - 1))), np.zeros((F, 2 * (n_sys - 1)))
-    blk = direct_block_frames(K, n_sys)
+    blk = direct_block_frames(K, n_sys, detection="cfar" if cfar else "known", grid=(m_tau, m_theta), folds=folds)
     for i in range(0, F, blk):
         sl = slice(i, i + blk)
         args = ([y[sl].astype(complex, copy=False) for y in ys], [sp if len(sp) == 1 else sp[sl] for sp in spectra],
@@ -825,8 +857,8 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
             return  # the first detection was fitted alone already
         sub = joint.take(idx)
         sub.prior_scale = prior_used[idx]
-        r[idx, :n], u[idx, :n], amp[idx, :, :n], off[idx, :, :n], _ = sub.lm(
-            r[idx, :n], u[idx, :n], amp[idx, :, :n], off[idx, :, :n], iterations=max_iterations)
+        r[idx, :n], u[idx, :n], amp[idx, :, :n], off[idx, :, :n], _ = _fit(
+            sub, r[idx, :n], u[idx, :n], amp[idx, :, :n], off[idx, :, :n], iterations=max_iterations)
 
     for k in range(K):
         res_z = [m.s.conj()[:, None, :] * y for y, m in zip(res, cur.models)]
@@ -908,8 +940,8 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
                 r[act, :1], u[act, :1], amp[act, :, :1], off[act, :, :1], iterations=_SINGLE_ITERATIONS)
         last = n == K
         if n > 1:
-            r[act, :n], u[act, :n], amp[act, :, :n], off[act, :, :n], _ = cur.lm(
-                r[act, :n], u[act, :n], amp[act, :, :n], off[act, :, :n],
+            r[act, :n], u[act, :n], amp[act, :, :n], off[act, :, :n], _ = _fit(
+                cur, r[act, :n], u[act, :n], amp[act, :, :n], off[act, :, :n],
                 iterations=max_iterations if last else max_joint_iterations)
         if last:
             break
@@ -945,7 +977,7 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
             pol = sub.take(mv)
             pol.weights = 1.0 / nv_n[mv]
             pol.prior_scale = np.ones(mv.size)
-            rr[mv], uu[mv], aa[mv], oo[mv], _ = pol.lm(rr[mv], uu[mv], aa[mv], oo[mv], iterations=max_iterations)
+            rr[mv], uu[mv], aa[mv], oo[mv], _ = _fit(pol, rr[mv], uu[mv], aa[mv], oo[mv], iterations=max_iterations)
             nv_n[mv] = np.maximum(_residual_powers(pol, [y[mv] for y in sub_ys], rr[mv], uu[mv], aa[mv], oo[mv])
                                   / dof, 1e-300)
         r[idx, :n], u[idx, :n], amp[idx, :, :n], off[idx, :, :n] = rr, uu, aa, oo

@@ -100,7 +100,14 @@ def _grid_to_params(idx_tau, idx_theta, m_tau: int, m_theta: int):
     return nu, -2.0 * f
 
 
-def block_frames(num_targets: int) -> int:
+#: Frames per block of a CFAR search at most (:func:`block_frames`): its counts are mostly far
+#: below the cap, and its fits go in groups of bounded memory (:func:`_refine`).
+CFAR_BLOCK = 512
+#: Bytes of normal matrices one joint fit holds at a time (:func:`_refine`).
+FIT_BYTES = 48 * 2**20
+
+
+def block_frames(num_targets: int, *, detection: str = "known") -> int:
     """Frames per block for K targets: :data:`FRAME_BLOCK`, fewer where K is large.
 
     A block's working set grows as K^2 per frame (the (4 K)^2 normal matrices of the joint
@@ -108,8 +115,31 @@ def block_frames(num_targets: int) -> int:
     20 and 40 (tracemalloc). ``FRAME_BLOCK (14 / K)^2`` frames (at least 16) keep a block
     near 50 MiB beyond K = 14, so two threads of crowded frames stay far from a gigabyte;
     at those K a frame costs milliseconds, so smaller blocks cost no speed.
+
+    With ``detection="cfar"`` K is only the cap: the block is :data:`CFAR_BLOCK` frames and
+    its fits are grouped by memory instead (rush_hour's mono-static and bi-static frames, one
+    process: 1,031 frames/s in blocks of 125, 1,453 in blocks of 512).
     """
+    if detection == "cfar":
+        return CFAR_BLOCK
     return int(max(16, min(FRAME_BLOCK, FRAME_BLOCK * 196 // max(int(num_targets), 1) ** 2)))
+
+
+def _refine(model, z, yy, nu, u, amp, *, phases, prev=None, **kw):
+    """``model.joint_refine`` in groups of frames whose normal matrices stay within
+    :data:`FIT_BYTES`; every step is per frame, so the groups change nothing but the memory."""
+    F, K = nu.shape
+    step = max(1, FIT_BYTES // (32 * (4 * K) ** 2))
+    if F <= step:
+        return model.joint_refine(z, yy, nu, u, amp, phases=phases, prev=prev, **kw)
+    parts = []
+    for i in range(0, F, step):
+        sl = slice(i, i + step)
+        parts.append(model.take(np.arange(F)[sl]).joint_refine(
+            z[sl], yy[sl], nu[sl], u[sl], amp[sl], phases=tuple(x[sl] for x in phases),
+            prev=None if prev is None else tuple(x[sl] for x in prev), **kw))
+    out = [np.concatenate(x) for x in zip(*(p[:5] for p in parts))]
+    return (*out, tuple(np.concatenate(x) for x in zip(*(p[5] for p in parts))))
 
 
 def _peak_offsets(vals):
@@ -571,7 +601,7 @@ def estimate(
                 joint_iterations=joint_iterations, final_iterations=final_iterations,
                 max_joint_iterations=max_joint_iterations, max_iterations=max_iterations,
                 pfa=float(pfa) if cfar else None)
-    blk = block_frames(K)
+    blk = block_frames(K, detection="cfar" if cfar else "known")
     items = [(y[i : i + blk], spectrum if len(spectrum) == 1 else spectrum[i : i + blk]) for i in range(0, F, blk)]
     # Blocks of frames whose working set stays in cache run faster than one pass over all
     # F. Every step is per frame, so the results depend on neither the block size nor
@@ -715,7 +745,7 @@ def _sequential_cfar(y, spectrum, *, num_targets, refine, grid, joint_iterations
         if not refine or n == 0:
             return
         sub = model.take(idx)
-        res = sub.joint_refine(z_data(idx), yy[idx], nu[idx, :n], u[idx, :n], amp[idx, :n],
+        res = _refine(sub, z_data(idx), yy[idx], nu[idx, :n], u[idx, :n], amp[idx, :n],
                                iterations=joint_iterations + final_iterations, max_iterations=max_iterations,
                                phases=(a[idx, :n], b[idx, :n]))
         nu[idx, :n], u[idx, :n], amp[idx, :n], a[idx, :n], b[idx, :n], _ = res
@@ -765,8 +795,8 @@ def _sequential_cfar(y, spectrum, *, num_targets, refine, grid, joint_iterations
                 _remove_atom(spec, amp[act, k], ca, cb.conj() * sub.w)
             continue
         zd = z_data(act)
-        nu[act, :n], u[act, :n], amp[act, :n], a[act, :n], b[act, :n], fit = sub.joint_refine(
-            zd, yy[act], nu[act, :n], u[act, :n], amp[act, :n], iterations=joint_iterations,
+        nu[act, :n], u[act, :n], amp[act, :n], a[act, :n], b[act, :n], fit = _refine(
+            sub, zd, yy[act], nu[act, :n], u[act, :n], amp[act, :n], iterations=joint_iterations,
             max_iterations=max_joint_iterations, phases=(a[act, :n], b[act, :n]), prev=fit,
         )
         r = sub.residual(y[act], amp[act, :n], a[act, :n], b[act, :n])
