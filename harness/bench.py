@@ -247,7 +247,9 @@ def _block_frames(setup: PaperSetup, options: LocalizerOptions | None) -> int:
     """Frames per block of a pooled row (the two-step localizer's blocks, or the direct estimator's)."""
     if options is None or options.cooperative != "direct":
         return LOCALIZE_BLOCK
-    return direct_block_frames(options.max_targets if options.detection == "cfar" else len(setup.targets_xy), 2)
+    cfar = options.detection == "cfar"
+    return direct_block_frames(options.max_targets if cfar else len(setup.targets_xy), 2, detection=options.detection,
+                               grid=options.grid, folds=1)  # the bench searches one delay window
 
 
 def _measure(method, setup, tr, options, *, per_frame, frames, repeats, max_seconds=math.inf, workers=None,
