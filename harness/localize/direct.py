@@ -367,7 +367,8 @@ class _Joint:
         for _ in range(iterations):
             if going.size == 0:
                 break
-            sub = self.take(going) if going.size < F else self
+            if going.size < len(sub.q):  # frames only ever leave: a new subset when one has
+                sub = self.take(going)
             rs, us, amps, ths, costs, lams = r[going], u[going], amp[going], theta[going], cost[going], lam[going]
             ts = terms if going.size == F else [tuple(x[going] for x in t) for t in terms]
             js = jac if going.size == F else tuple(x[going] for x in jac)
