@@ -298,3 +298,24 @@ def test_a_folded_echo_is_placed_at_its_true_range_where_a_cooperator_sees_it():
                             detection="cfar", max_targets=3, search_range_m=150.0)
     assert np.mean(np.abs(both.range_m[:, 0] - 1.4 * r_unamb) < 1.0) >= 0.95
     assert np.mean(np.abs(alone.range_m[:, 0] - 0.4 * r_unamb) < 1.0) >= 0.95
+
+
+def test_search_threshold_is_per_frame_whatever_the_frames_share():
+    # Frames that share geometry and codes are integrated once; each frame's threshold is
+    # still the one it has alone.
+    from harness.localize.direct import search_threshold
+    from harness.radar.waveform import code_spectrum, random_code
+
+    rng = np.random.default_rng(3)
+    q = np.array([[[10.0, -30.0]], [[-5.0, 2.0]], [[10.0, -30.0]], [[30.0, 40.0]]])  # frames 0 and 2 share
+    codes = [random_code(rng, 50, size=(4,)) for _ in range(2)]
+    codes[0][2] = codes[0][0]
+    codes[1][2] = codes[1][0]
+    spectra = [code_spectrum(c) for c in codes]
+    df = np.full(2, 150e6 / 50)
+    eta = search_threshold(1e-3, spectra, q, df, num_antennas=10, grid=(128, 32))
+    alone = np.concatenate([search_threshold(1e-3, [sp[f:f + 1] for sp in spectra], q[f:f + 1], df, num_antennas=10,
+                                             grid=(128, 32)) for f in range(4)])
+    np.testing.assert_allclose(eta, alone, rtol=1e-12)
+    np.testing.assert_array_equal(eta[0], eta[2])
+    assert not np.allclose(eta[0], eta[1])

@@ -594,7 +594,14 @@ def search_threshold(pfa, spectra, q, df, *, num_antennas: int, grid: tuple[int,
     """
     n_tests = len(spectra) + 1
     p = pfa / n_tests
-    lkc = search_lkc(spectra, q, df, num_antennas=num_antennas)  # one window for any folds (direct_estimate)
+    # The curvatures depend on the frame's geometry and codes only: frames that share both (a
+    # fixed scene, as in harness bench) are integrated once.
+    per_frame = [np.atleast_2d(sp) for sp in spectra]
+    key = np.concatenate([q.reshape(len(q), -1)] + [np.broadcast_to(np.abs(sp) ** 2, (len(q), sp.shape[1]))
+                                                     for sp in per_frame], axis=1)
+    _, first, inverse = np.unique(key, axis=0, return_index=True, return_inverse=True)
+    lkc = search_lkc([sp if len(sp) == 1 else sp[first] for sp in per_frame], q[first], df,
+                     num_antennas=num_antennas)[inverse.ravel()]  # one window for any folds (direct_estimate)
     w0 = np.abs(np.atleast_2d(spectra[0])) ** 2
     loss = detect.lattice_loss(w0, num_antennas, grid, interpolated=True)
     noise_dof = sum(num_antennas * np.atleast_2d(sp).shape[1] for sp in spectra)
