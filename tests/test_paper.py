@@ -33,3 +33,36 @@ def test_further_cooperators_do_not_change_the_paper_trials():
     y, amp = simulate_cooperators(two, 3, np.random.default_rng(5), cooperator_codes(0, 1, two))
     assert y.shape == (1, 3, 10, 50) and amp.shape == (1, 3, 4)
     assert not np.array_equal(cooperator_codes(0, 1, two)[0], paper_codes(0)[1])
+
+
+def test_two_cooperators_reach_their_three_system_crb():
+    # The paper's setup with a second transmitter (issue 11): the direct estimator on three
+    # systems within 1.2x of their joint CRB for every target at 10, 20 and 30 dB. 200
+    # trials: an MSE of 2-D errors has a relative standard error of about 1 / sqrt(200) = 7 %,
+    # so an efficient estimator sits below 1.2 (2.8 standard errors) and a gross error in a
+    # single trial (a target left out, ~1 m^2 against a CRB of ~1e-5 m^2) fails by orders
+    # of magnitude. Seed 0 as in `harness paper`; at 10 dB one trial split a target into
+    # two unresolved estimates and left another out before the unresolved pair was merged.
+    from dataclasses import replace
+
+    from harness.localize.direct import direct_estimate
+    from harness.metrics import match_to_truth
+
+    setup = replace(PaperSetup(), extra_coops_xy=(SECOND_COOP_XY,))
+    snrs = tuple(range(-10, 31, 5))
+    codes = paper_codes(0, setup)
+    streams = np.random.SeedSequence(0).spawn(2)[1].spawn(len(snrs))
+    extra = np.random.SeedSequence(0).spawn(5)[4].spawn(len(snrs))
+    codes_x = cooperator_codes(0, 1, setup)
+    T = 200
+    for snr in (10, 20, 30):
+        i = snrs.index(snr)
+        tr = simulate_trials(setup, float(snr), T, np.random.default_rng(streams[i]), codes)
+        y_x, amp_x = simulate_cooperators(setup, T, np.random.default_rng(extra[i]), codes_x)
+        est = direct_estimate([tr.y_mono, tr.y_bi, *y_x], [tr.code_mono, tr.code_bi, *codes_x],
+                              bandwidth_hz=setup.waveform.bandwidth_hz, radar_xy=setup.radar_xy,
+                              coop_xy=np.array([setup.coop_xy, SECOND_COOP_XY]), broadside_rad=setup.broadside_rad,
+                              num_targets=4)
+        mse = match_to_truth(est.xy_m, np.broadcast_to(setup.targets, (T, 4, 2)))[1].mean(0)
+        ratio = mse / systems_crb(setup, tr, amp_x, codes_x)
+        assert np.all(ratio <= 1.2), (snr, ratio)

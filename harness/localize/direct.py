@@ -957,6 +957,13 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
         for s, (m, y) in enumerate(zip(cur.models, ys)):
             a, b = m.phases(nu[:, s], u[act, :n])
             res[s] = m.residual(y if act.size == F else y[act], amp[act, s, :n], a, b)
+    # With a known count, two estimates that no system resolves (within one delay cell of every
+    # system and one beamwidth) may be one target the fit split while another is left out: the
+    # weaker moves to the residual's strongest peak where that explains the data better. (With
+    # CFAR the same test re-seated or dropped next to nothing in junction, 60 s: Pd 0.946 ->
+    # 0.947, false per frame 0.126 -> 0.128, for 23 % more time in rush_hour.)
+    if eta is None:
+        _reseat_unresolved(joint, ys, grid, r, u, amp, off, count, prior_used, max_iterations=max_iterations)
     # The maximum-likelihood weights are the inverse noise variances: re-estimate each
     # system's from its residual and polish the fit under them. Frames are fitted in groups
     # of equal counts.
@@ -995,6 +1002,77 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
             cal.weights, cal.prior_scale = 1.0 / nv_n, np.ones(idx.size)
             info[idx], vec[idx] = _calibration(cal, rr, uu, aa, oo)
     return r, u, amp, nv, count, info, vec
+
+
+
+def _unresolved_weaker(r, u, amp, q, df, count, weights, chips, num_antennas: int) -> np.ndarray:
+    """Per frame, the weaker estimate of a pair that no system resolves, or -1: (F,) int.
+
+    A pair is unresolved when its delays are within one cell (a chip) of each other in every
+    system and its DOAs within one beamwidth (``2 / N`` in sin(DOA)): no system's data could
+    tell it from one target. Of all such pairs' members the weakest (combined SNR) is named.
+    """
+    F, K = r.shape
+    valid = np.arange(K) < count[:, None]
+    rr, uu = np.where(valid, r, 1.0), np.where(valid, u, 0.0)
+    nu, _, _ = _delays(rr, uu, q, df)  # (F, S + 1, K), in windows
+    cells = np.abs(nu[..., :, None] - nu[..., None, :]) * chips[None, :, None, None]
+    cells = np.minimum(cells, chips[None, :, None, None] - np.mod(cells, chips[None, :, None, None]))
+    close = np.all(cells < 1.0, axis=1) & (np.abs(uu[:, :, None] - uu[:, None, :]) * num_antennas / 2 < 1.0)
+    close &= valid[:, :, None] & valid[:, None, :] & ~np.eye(K, dtype=bool)
+    snr = np.where(valid, (np.abs(amp) ** 2 * weights[:, :, None]).sum(1), np.inf)
+    snr = np.where(close.any(2), snr, np.inf)
+    j = np.argmin(snr, axis=1)
+    return np.where(np.isfinite(snr[np.arange(F), j]), j, -1)
+
+
+def _reseat_unresolved(joint, ys, grid, r, u, amp, off, count, prior_used, *, max_iterations: int) -> None:
+    """Re-seat the weaker of each frame's unresolved pair (:func:`_unresolved_weaker`), in place.
+
+    The weaker estimate is taken out and the others refitted; its slot goes to the strongest
+    peak of the combined statistic of that residual (one delay window), and the frame keeps
+    the re-seated fit where its cost is lower than the split fit's: a target the split pair
+    left out. The count does not change (a known count).
+    """
+    chips = np.array([y.shape[2] for y in ys], dtype=float)
+    N = ys[0].shape[1]
+    j = _unresolved_weaker(r, u, amp, joint.q, joint.df, count, joint.weights, chips, N)
+    fr = np.flatnonzero(j >= 0)
+    for n in np.unique(count[fr]):
+        idx = fr[count[fr] == n]
+        sub = joint.take(idx)
+        sub.prior_scale = prior_used[idx]
+        sub_ys = [y[idx] for y in ys]
+        keep = np.arange(n)[None, :] != j[idx, None]  # (G, n)
+        order = np.argsort(~keep, axis=1, kind="stable")[:, : n - 1]  # the kept slots, in order
+
+        def take(x):
+            return np.take_along_axis(x[idx, ..., :n], order.reshape((len(idx),) + (1,) * (x.ndim - 2) + (n - 1,)),
+                                      axis=-1)
+
+        r0, u0, a0, o0 = r[idx, :n], u[idx, :n], amp[idx, :, :n], off[idx, :, :n]
+        _, _, _, _, cost0 = sub.lm(r0, u0, a0, o0, iterations=0)
+        r1, u1, a1, o1, _ = _fit(sub, take(r), take(u), take(amp), take(off), iterations=max_iterations)
+        # the residual's strongest peak of the combined statistic, fitted with the others
+        nu, _, _ = _delays(r1, u1, sub.q, sub.df, o1 if sub.fits_offsets else None)
+        res_z = []
+        for s, (m, y) in enumerate(zip(sub.models, sub_ys)):
+            a, b = m.phases(nu[:, s], u1)
+            res_z.append(m.s.conj()[:, None, :] * m.residual(y, a1[:, s], a, b))
+        norms = np.stack([np.broadcast_to(m.norm, (len(idx),)) for m in sub.models], axis=1)
+        m_tau = grid[0]
+        dr_m = SPEED_OF_LIGHT_M_S / (2.0 * sub.df[0] * m_tau)
+        i_r, i_t = _statistic_peaks(res_z, sub.weights / norms, _bi_cell_maps(sub.q, sub.df, grid, dr_m, 1), grid,
+                                    _offset_windows(sub.q, sub.df, grid, sub.pose), 1)
+        rc, uc = _to_params(i_r[:, 0], i_t[:, 0], m_tau, grid[1], dr_m)
+        rc = np.maximum(rc, _MIN_RANGE_M)
+        _, g = _candidate_stats(sub, res_z, np.ones((len(idx), len(ys))), rc[:, None], uc[:, None])
+        r2, u2, a2, o2, cost2 = _fit(sub, np.concatenate([r1, rc[:, None]], 1), np.concatenate([u1, uc[:, None]], 1),
+                                     np.concatenate([a1, g / norms[:, :, None]], 2),
+                                     np.concatenate([o1, np.zeros(o1.shape[:2] + (1,))], 2), iterations=max_iterations)
+        better = cost2 < cost0
+        g_idx = idx[better]
+        r[g_idx, :n], u[g_idx, :n], amp[g_idx, :, :n], off[g_idx, :, :n] = r2[better], u2[better], a2[better], o2[better]
 
 
 def _calibration(joint, r, u, amp, off):
