@@ -103,7 +103,7 @@ def direct_block_frames(num_targets: int, num_systems: int = 2, *, detection: st
     return int(max(16, min(CFAR_BLOCK, _SEARCH_BYTES // per_frame)))
 
 
-def _fit(joint: "_Joint", r, u, amp, off, *, iterations: int):
+def _fit(joint: "_Joint", r, u, amp, theta, *, iterations: int):
     """``joint.lm`` in groups of frames whose normal matrices stay within :data:`_FIT_BYTES`.
 
     Every step of the fit is per frame, so the groups change nothing but the memory.
@@ -112,9 +112,9 @@ def _fit(joint: "_Joint", r, u, amp, off, *, iterations: int):
     P = 2 * n_sys + 2 + (n_sys - 1 if joint.fits_offsets else 0)
     step = max(1, _FIT_BYTES // (32 * (P * K) ** 2))  # the 5-D matrix, its square copy, the solve's
     if F <= step:
-        return joint.lm(r, u, amp, off, iterations=iterations)
+        return joint.lm(r, u, amp, theta, iterations=iterations)
     parts = [joint.take(np.arange(i, min(F, i + step))).lm(r[i:i + step], u[i:i + step], amp[i:i + step],
-                                                           off[i:i + step], iterations=iterations)
+                                                           theta[i:i + step], iterations=iterations)
              for i in range(0, F, step)]
     return tuple(np.concatenate(x) for x in zip(*parts))
 
@@ -159,7 +159,7 @@ def _delays(r, u, q, df, off=None):
     """Normalised delays of every system and their derivatives in (r, u).
 
     ``r``, ``u`` (F, K); ``q`` (F, S, 2) transmitters in the radar frame; ``df`` (S + 1,);
-    ``off`` (F, S, K) the bi-static delays' pose offsets (normalised), or None.
+    ``off`` (F, S, K) or (F, S, 1): offsets added to the bi-static delays (normalised), or None.
     Returns ``nu``, ``dnu_dr``, ``dnu_du``, each (F, S + 1, K).
     """
     c = SPEED_OF_LIGHT_M_S
@@ -195,10 +195,11 @@ class _Joint:
     :func:`harness.scene.pose.bistatic_delay_var_s2`) and is fitted with the locations, at a
     cost ``prior_scale * theta^T S^-1 theta / 2`` (``prior_scale`` (F,): the weighted cost of
     one unit of negative log-likelihood, 1 when the weights are the inverse noise
-    variances). Each target's bi-static delay offset is then ``d = G theta_s`` (``G`` the
-    delay's sensitivity to the cooperator's position and clock, taken at the fit's start):
-    one frame's targets calibrate their cooperator together, where independent offsets per
-    target would each discard that target's bi-static range.
+    variances). Every bi-static delay is computed with the cooperator at ``q + dq_s`` and the
+    clock ``b_s`` (exactly, not linearised: a metre of pose error 8 m from the radar bends
+    the path by 6 cm, many standard deviations of a strong target's delay): one frame's
+    targets calibrate their cooperator together, where independent offsets per target would
+    each discard that target's bi-static range.
     """
 
     def __init__(self, zs, yys, models, q, df, weights, pose=None, prior_scale=None):
@@ -206,7 +207,6 @@ class _Joint:
         self.weights = weights  # (F, S + 1): 1 / noise variance of each system
         self.pose = pose if pose is not None and len(models) > 1 and not pose.is_zero else None
         self.prior_scale = np.ones(len(q)) if prior_scale is None else prior_scale
-        self.G = None  # (F, S, K, 3): d offset / d theta, set by lm
         self.prec = None  # (F, S, 3, 3): theta's prior precision, set by lm
 
     @property
@@ -217,17 +217,28 @@ class _Joint:
         j = _Joint([z[idx] for z in self.zs], [yy[idx] for yy in self.yys],
                    [m.take(idx) for m in self.models], self.q[idx], self.df, self.weights[idx], self.pose,
                    self.prior_scale[idx])
-        j.G = None if self.G is None else self.G[idx]
         j.prec = None if self.prec is None else self.prec[idx]
         return j
 
-    def offset_jac(self, r, u):
-        """``d offset / d theta`` at (r, u): (F, S, K, 3), ``theta = (dq_x, dq_y [m], b [normalised delay])``."""
+    def geometry(self, theta):
+        """The cooperators in the radar frame (F, S, 2) and their clocks (F, S, 1) under calibration ``theta``."""
+        if not self.fits_offsets:
+            return self.q, None
+        return self.q + theta[..., :2], theta[..., 2:]
+
+    def model_delays(self, r, u, theta):
+        """:func:`_delays` of every system at (r, u) under calibration ``theta`` (F, S, 3)."""
+        q, clock = self.geometry(theta)
+        return _delays(r, u, q, self.df, clock)
+
+    def offset_jac(self, r, u, theta):
+        """``d nu_s / d theta_s`` at (r, u, theta): (F, S, K, 3), ``theta = (dq_x, dq_y [m], b [normalised delay])``."""
+        q, _ = self.geometry(theta)
         cos = np.sqrt(np.maximum(1.0 - u**2, _MIN_COS**2))
         p = np.stack([r * cos, r * u], -1)  # (F, K, 2)
-        d = p[:, None] - self.q[:, :, None]  # (F, S, K, 2)
+        d = p[:, None] - q[:, :, None]  # (F, S, K, 2)
         e_c = d / np.maximum(np.linalg.norm(d, axis=-1, keepdims=True), 1e-9)
-        e_b = self.q / np.maximum(np.linalg.norm(self.q, axis=-1, keepdims=True), 1e-9)
+        e_b = q / np.maximum(np.linalg.norm(q, axis=-1, keepdims=True), 1e-9)
         gq = -(e_c + e_b[:, :, None]) * (self.df[1:] / SPEED_OF_LIGHT_M_S)[None, :, None, None]
         return np.concatenate([gq, np.ones(gq.shape[:-1] + (1,))], axis=-1)
 
@@ -241,20 +252,11 @@ class _Joint:
         cov += np.diag([1e-8, 1e-8, 1e-10])
         return np.linalg.inv(cov)
 
-    def theta_from_offsets(self, off):
-        """Calibration (F, S, 3) that best explains per-target offsets ``off`` (F, S, K): the
-        Gaussian conditional mean under the prior, a warm start for :meth:`lm`."""
-        cov = np.linalg.inv(self.prec)  # (F, S, 3, 3)
-        gc = np.einsum("fskc,fscd->fskd", self.G, cov)
-        m = np.einsum("fskd,fsld->fskl", gc, self.G)  # G S G^T, (F, S, K, K)
-        kk = np.arange(m.shape[-1])
-        m[..., kk, kk] += 1e-3 * np.maximum(m[..., kk, kk], 1e-30)
-        return np.einsum("fskc,fsk->fsc", gc, np.linalg.solve(m, off[..., None])[..., 0])
-
     def point(self, r, u, amp, theta):
-        """Per-system terms at (r, u, amp, theta): list of (a, b, ap, bl, qy, q, cost), delays, weighted cost."""
-        off = np.einsum("fskc,fsc->fsk", self.G, theta) if self.fits_offsets else None
-        nu, dr, du = _delays(r, u, self.q, self.df, off)
+        """Per-system terms at (r, u, amp, theta): list of (a, b, ap, bl, qy, q, cost), the delays'
+        derivatives ``(d nu / dr, d nu / du[, d nu / d theta])``, weighted cost."""
+        nu, dr, du = self.model_delays(r, u, theta)
+        jac = (dr, du, self.offset_jac(r, u, theta)) if self.fits_offsets else (dr, du)
         # one receive array: the steering vectors and their antenna Gram factors are the
         # same for every system (all models share N), so they are computed once
         m0 = self.models[0]
@@ -269,7 +271,7 @@ class _Joint:
         cost = sum(self.weights[:, s] * t[-1] for s, t in enumerate(terms))
         if self.fits_offsets:
             cost = cost + 0.5 * self.prior_scale * np.einsum("fsc,fscd,fsd->f", theta, self.prec, theta)
-        return terms, (dr, du), cost
+        return terms, jac, cost
 
     def normal(self, amp, theta, terms, jac):
         """Gauss-Newton normal matrix and gradient over (amplitudes per system, r, u[, theta]).
@@ -277,9 +279,9 @@ class _Joint:
         Parameters are type-major: ``Re a_0, Im a_0, ..., Re a_S, Im a_S, r, u``, K each,
         then, when the pose is fitted, ``theta_1 .. theta_S``, 3 each. The matrix is built
         over per-target offsets ``d_1 .. d_S`` (one enters its system's delay with derivative
-        1, so its rows are that system's delay rows) and contracted with ``G``.
+        1, so its rows are that system's delay rows) and contracted with ``G = d nu / d theta``.
         """
-        dr, du = jac
+        dr, du = jac[:2]
         F, n_sys, K = amp.shape
         geo = 2 * n_sys  # index of r; u is geo + 1, offset d_s is geo + 1 + s
         P = geo + 2 + (n_sys - 1 if self.fits_offsets else 0)
@@ -320,8 +322,8 @@ class _Joint:
         H[:, geo:, :, :geo] = np.transpose(H[:, :geo, :, geo:], (0, 3, 4, 1, 2))
         if not self.fits_offsets:
             return H.reshape(F, P * K, P * K), g.reshape(F, P * K)
-        # offsets d = G theta: contract their rows and columns with G
-        nl, S, G = geo + 2, n_sys - 1, self.G
+        # offsets d = G theta (G at the current theta): contract their rows and columns with G
+        nl, S, G = geo + 2, n_sys - 1, jac[2]
         h_lt = np.einsum("fpisk,fskc->fpisc", H[:, :nl, :, nl:], G).reshape(F, nl * K, 3 * S)
         h_tt = np.einsum("fskc,fsktl,ftld->fsctd", G, H[:, nl:, :, nl:], G).reshape(F, 3 * S, 3 * S)
         g_t = np.einsum("fskc,fsk->fsc", G, g[:, nl:])
@@ -338,24 +340,22 @@ class _Joint:
         out[:, nl * K:, nl * K:] = h_tt
         return out, np.concatenate([g[:, :nl].reshape(F, nl * K), g_t.reshape(F, 3 * S)], axis=1)
 
-    def lm(self, r, u, amp, off, *, iterations: int, rtol: float = 1e-5):
+    def lm(self, r, u, amp, theta, *, iterations: int, rtol: float = 1e-5):
         """Levenberg-Marquardt on all K locations, amplitudes (and offsets) of every frame.
 
         Frames stop when an accepted step lowers the cost by less than ``rtol`` (relative)
         or the Gauss-Newton model predicts that the next lightly damped one would; damping
         x10 after a rejected step, by the gain ratio after an accepted one (Nielsen 1999),
-        as in :meth:`harness.localize.estimate._Model.lm_step_eval`. ``off`` (F, S, K): the
-        per-target bi-static offsets to start from; the calibration theta starts where they
-        point (:meth:`theta_from_offsets`), ``G`` is taken at the starting locations and held
-        during the fit, and the offsets returned are ``G theta``.
+        as in :meth:`harness.localize.estimate._Model.lm_step_eval`. ``theta`` (F, S, 3): the
+        calibration to start from (returned as it is where the pose is exact).
         """
         F = r.shape[0]
         r, u, amp = r.copy(), u.copy(), amp.copy()
         K = r.shape[1]
+        theta_in = theta
         if self.fits_offsets:
-            self.G = self.offset_jac(r, u)
             self.prec = self.theta_precision()
-            theta = self.theta_from_offsets(off)
+            theta = theta.copy()
         else:
             theta = np.zeros((F, 0, 3))
         terms, jac, cost = self.point(r, u, amp, theta)
@@ -405,8 +405,7 @@ class _Joint:
             lam[going] = np.where(ok, lams * shrink, lams * 10)
             keep = ~done & ((decrease > rtol) | ~ok) & (lam[going] < 1e12)
             going = going[keep]
-        off = np.einsum("fskc,fsc->fsk", self.G, theta) if self.fits_offsets else np.zeros((F, amp.shape[1] - 1, K))
-        return r, u, amp, off, cost
+        return r, u, amp, theta if self.fits_offsets else theta_in, cost
 
 
 def _to_params(i_r, i_theta, m_r: int, m_theta: int, dr_m: float):
@@ -783,9 +782,10 @@ _FOLD_PFA = 1e-3
 _FOLD_ITERATIONS = 5
 
 
-def _candidate_stats(joint, res_z, noise, r, u):
-    """Combined statistic (F, C) and matched filters (F, S + 1, C) at candidates (r, u) (F, C)."""
-    nu, _, _ = _delays(r, u, joint.q, joint.df)
+def _candidate_stats(joint, res_z, noise, r, u, theta=None):
+    """Combined statistic (F, C) and matched filters (F, S + 1, C) at candidates (r, u) (F, C),
+    the bi-static delays under the frames' calibration ``theta`` (F, S, 3) where given."""
+    nu, _, _ = _delays(r, u, joint.q, joint.df) if theta is None else joint.model_delays(r, u, theta)
     g = np.empty((r.shape[0], len(joint.models), r.shape[1]), dtype=complex)
     stats = np.zeros(r.shape)
     for s, m in enumerate(joint.models):
@@ -815,9 +815,9 @@ def _pick_fold(gain, n_sys: int):
     return gain <= gammainccinv(n_sys, _FOLD_PFA)
 
 
-def _residual_powers(joint, ys, r, u, amp, off):
+def _residual_powers(joint, ys, r, u, amp, theta):
     """||y_s - model_s||^2 per system, (F, S + 1)."""
-    nu, _, _ = _delays(r, u, joint.q, joint.df, off if joint.fits_offsets else None)
+    nu, _, _ = joint.model_delays(r, u, theta)
     out = []
     for s, (m, y) in enumerate(zip(joint.models, ys)):
         a, b = m.phases(nu[:, s], u)
@@ -845,7 +845,7 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
     r = np.full((F, K), np.nan)
     u = np.full((F, K), np.nan)
     amp = np.zeros((F, n_sys, K), dtype=complex)
-    off = np.zeros((F, n_sys - 1, K))
+    theta = np.zeros((F, n_sys - 1, 3))  # each frame's calibration (harness.scene.pose)
     count = np.zeros(F, dtype=np.int64)
     if K == 0:
         s2 = 2 * (n_sys - 1)
@@ -865,8 +865,8 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
             return  # the first detection was fitted alone already
         sub = joint.take(idx)
         sub.prior_scale = prior_used[idx]
-        r[idx, :n], u[idx, :n], amp[idx, :, :n], off[idx, :, :n], _ = _fit(
-            sub, r[idx, :n], u[idx, :n], amp[idx, :, :n], off[idx, :, :n], iterations=max_iterations)
+        r[idx, :n], u[idx, :n], amp[idx, :, :n], theta[idx], _ = _fit(
+            sub, r[idx, :n], u[idx, :n], amp[idx, :, :n], theta[idx], iterations=max_iterations)
 
     for k in range(K):
         res_z = [m.s.conj()[:, None, :] * y for y, m in zip(res, cur.models)]
@@ -880,7 +880,7 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
         # each system's matched-filter power over its noise estimate (the residual with the
         # candidate in it: homogeneous of degree 0 in the data, harness.localize.detect)
         noise = np.stack([np.maximum(_power(x), 1e-300) for x in res], axis=1) / (n_obs - 2 * k)
-        stats, gc = _candidate_stats(cur, res_z, noise, rc, uc)
+        stats, gc = _candidate_stats(cur, res_z, noise, rc, uc, theta[act])
         if folds > 1:
             best = np.argmax(stats[:, :folds], axis=1)
             far = np.flatnonzero(best > 0)
@@ -897,9 +897,11 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
                                 cur.prior_scale[far])
                 cost = []
                 for h in range(3):
-                    _, g0 = _candidate_stats(single, single.zs, noise[far], pair_r[:, h:h + 1], pair_u[:, h:h + 1])
+                    th_far = theta[act[far]]
+                    _, g0 = _candidate_stats(single, single.zs, noise[far], pair_r[:, h:h + 1], pair_u[:, h:h + 1],
+                                             th_far)
                     cost.append(single.lm(pair_r[:, h:h + 1], pair_u[:, h:h + 1], g0 / norms[act][far][:, :, None],
-                                          np.zeros((far.size, n_sys - 1, 1)), iterations=_FOLD_ITERATIONS)[-1])
+                                          th_far, iterations=_FOLD_ITERATIONS)[-1])
                 # the weighted cost of one unit of the statistic (chi2 / 2): w_0 sigma_0^2
                 unit = cur.weights[far, 0] * noise[far, 0]
                 alias[far] = _pick_fold((np.minimum(cost[1], cost[2]) - cost[0]) / unit, n_sys)
@@ -944,16 +946,16 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
             # leftover from masking the next. Later ones start the joint fit, which refines them.
             single = _Joint(res_z, [_power(y) for y in res], cur.models, cur.q, df, cur.weights, pose,
                             cur.prior_scale)
-            r[act, :1], u[act, :1], amp[act, :, :1], off[act, :, :1], _ = single.lm(
-                r[act, :1], u[act, :1], amp[act, :, :1], off[act, :, :1], iterations=_SINGLE_ITERATIONS)
+            r[act, :1], u[act, :1], amp[act, :, :1], theta[act], _ = single.lm(
+                r[act, :1], u[act, :1], amp[act, :, :1], theta[act], iterations=_SINGLE_ITERATIONS)
         last = n == K
         if n > 1:
-            r[act, :n], u[act, :n], amp[act, :, :n], off[act, :, :n], _ = _fit(
-                cur, r[act, :n], u[act, :n], amp[act, :, :n], off[act, :, :n],
+            r[act, :n], u[act, :n], amp[act, :, :n], theta[act], _ = _fit(
+                cur, r[act, :n], u[act, :n], amp[act, :, :n], theta[act],
                 iterations=max_iterations if last else max_joint_iterations)
         if last:
             break
-        nu, _, _ = _delays(r[act, :n], u[act, :n], cur.q, df, off[act, :, :n] if cur.fits_offsets else None)
+        nu, _, _ = cur.model_delays(r[act, :n], u[act, :n], theta[act])
         for s, (m, y) in enumerate(zip(cur.models, ys)):
             a, b = m.phases(nu[:, s], u[act, :n])
             res[s] = m.residual(y if act.size == F else y[act], amp[act, s, :n], a, b)
@@ -963,7 +965,7 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
     # CFAR the same test re-seated or dropped next to nothing in junction, 60 s: Pd 0.946 ->
     # 0.947, false per frame 0.126 -> 0.128, for 23 % more time in rush_hour.)
     if eta is None:
-        _reseat_unresolved(joint, ys, grid, r, u, amp, off, count, prior_used, max_iterations=max_iterations)
+        _reseat_unresolved(joint, ys, grid, r, u, amp, theta, count, prior_used, max_iterations=max_iterations)
     # The maximum-likelihood weights are the inverse noise variances: re-estimate each
     # system's from its residual and polish the fit under them. Frames are fitted in groups
     # of equal counts.
@@ -977,7 +979,7 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
         sub = joint if idx.size == F else joint.take(idx)
         sub_ys = ys if idx.size == F else [y[idx] for y in ys]
         dof = (n_obs - 2 * n).clip(1)
-        rr, uu, aa, oo = r[idx, :n], u[idx, :n], amp[idx, :, :n], off[idx, :, :n]
+        rr, uu, aa, oo = r[idx, :n], u[idx, :n], amp[idx, :, :n], theta[idx]
         nv_n = np.maximum(_residual_powers(sub, sub_ys, rr, uu, aa, oo) / dof, 1e-300)
         # The fit depends on the systems' relative weights only (and, with pose offsets, on the
         # prior's scale): frames where these moved by less than 5 % keep their fit (one
@@ -995,7 +997,7 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
             rr[mv], uu[mv], aa[mv], oo[mv], _ = _fit(pol, rr[mv], uu[mv], aa[mv], oo[mv], iterations=max_iterations)
             nv_n[mv] = np.maximum(_residual_powers(pol, [y[mv] for y in sub_ys], rr[mv], uu[mv], aa[mv], oo[mv])
                                   / dof, 1e-300)
-        r[idx, :n], u[idx, :n], amp[idx, :, :n], off[idx, :, :n] = rr, uu, aa, oo
+        r[idx, :n], u[idx, :n], amp[idx, :, :n], theta[idx] = rr, uu, aa, oo
         nv[idx] = nv_n
         if joint.fits_offsets:
             cal = joint.take(idx)
@@ -1026,7 +1028,7 @@ def _unresolved_weaker(r, u, amp, q, df, count, weights, chips, num_antennas: in
     return np.where(np.isfinite(snr[np.arange(F), j]), j, -1)
 
 
-def _reseat_unresolved(joint, ys, grid, r, u, amp, off, count, prior_used, *, max_iterations: int) -> None:
+def _reseat_unresolved(joint, ys, grid, r, u, amp, theta, count, prior_used, *, max_iterations: int) -> None:
     """Re-seat the weaker of each frame's unresolved pair (:func:`_unresolved_weaker`), in place.
 
     The weaker estimate is taken out and the others refitted; its slot goes to the strongest
@@ -1050,11 +1052,11 @@ def _reseat_unresolved(joint, ys, grid, r, u, amp, off, count, prior_used, *, ma
             return np.take_along_axis(x[idx, ..., :n], order.reshape((len(idx),) + (1,) * (x.ndim - 2) + (n - 1,)),
                                       axis=-1)
 
-        r0, u0, a0, o0 = r[idx, :n], u[idx, :n], amp[idx, :, :n], off[idx, :, :n]
-        _, _, _, _, cost0 = sub.lm(r0, u0, a0, o0, iterations=0)
-        r1, u1, a1, o1, _ = _fit(sub, take(r), take(u), take(amp), take(off), iterations=max_iterations)
+        r0, u0, a0, t0 = r[idx, :n], u[idx, :n], amp[idx, :, :n], theta[idx]
+        _, _, _, _, cost0 = sub.lm(r0, u0, a0, t0, iterations=0)
+        r1, u1, a1, t1, _ = _fit(sub, take(r), take(u), take(amp), t0, iterations=max_iterations)
         # the residual's strongest peak of the combined statistic, fitted with the others
-        nu, _, _ = _delays(r1, u1, sub.q, sub.df, o1 if sub.fits_offsets else None)
+        nu, _, _ = sub.model_delays(r1, u1, t1)
         res_z = []
         for s, (m, y) in enumerate(zip(sub.models, sub_ys)):
             a, b = m.phases(nu[:, s], u1)
@@ -1066,16 +1068,15 @@ def _reseat_unresolved(joint, ys, grid, r, u, amp, off, count, prior_used, *, ma
                                     _offset_windows(sub.q, sub.df, grid, sub.pose), 1)
         rc, uc = _to_params(i_r[:, 0], i_t[:, 0], m_tau, grid[1], dr_m)
         rc = np.maximum(rc, _MIN_RANGE_M)
-        _, g = _candidate_stats(sub, res_z, np.ones((len(idx), len(ys))), rc[:, None], uc[:, None])
+        _, g = _candidate_stats(sub, res_z, np.ones((len(idx), len(ys))), rc[:, None], uc[:, None], t1)
         r2, u2, a2, o2, cost2 = _fit(sub, np.concatenate([r1, rc[:, None]], 1), np.concatenate([u1, uc[:, None]], 1),
-                                     np.concatenate([a1, g / norms[:, :, None]], 2),
-                                     np.concatenate([o1, np.zeros(o1.shape[:2] + (1,))], 2), iterations=max_iterations)
+                                     np.concatenate([a1, g / norms[:, :, None]], 2), t1, iterations=max_iterations)
         better = cost2 < cost0
         g_idx = idx[better]
-        r[g_idx, :n], u[g_idx, :n], amp[g_idx, :, :n], off[g_idx, :, :n] = r2[better], u2[better], a2[better], o2[better]
+        r[g_idx, :n], u[g_idx, :n], amp[g_idx, :, :n], theta[g_idx] = r2[better], u2[better], a2[better], o2[better]
 
 
-def _calibration(joint, r, u, amp, off):
+def _calibration(joint, r, u, amp, theta):
     """What the frames' data say about each cooperator's position in the radar frame.
 
     At the fit (ML weights, ``prior_scale`` 1: the cost is the negative log-likelihood), the
@@ -1085,9 +1086,7 @@ def _calibration(joint, r, u, amp, off):
     of the correction ``dq`` (cooperator 1's x, y, then cooperator 2's...): the data's
     likelihood of a correction is ``exp(-dq^T I dq / 2 + v^T dq)``.
     """
-    joint.G = joint.offset_jac(r, u)
     joint.prec = joint.theta_precision()
-    theta = joint.theta_from_offsets(off)
     terms, jac, _ = joint.point(r, u, amp, theta)
     H, _ = joint.normal(amp, theta, terms, jac)
     F, S = theta.shape[:2]
