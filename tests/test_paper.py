@@ -37,12 +37,13 @@ def test_further_cooperators_do_not_change_the_paper_trials():
 
 def test_two_cooperators_reach_their_three_system_crb():
     # The paper's setup with a second transmitter (issue 11): the direct estimator on three
-    # systems within 1.2x of their joint CRB for every target at 10, 20 and 30 dB. 200
-    # trials: an MSE of 2-D errors has a relative standard error of about 1 / sqrt(200) = 7 %,
-    # so an efficient estimator sits below 1.2 (2.8 standard errors) and a gross error in a
-    # single trial (a target left out, ~1 m^2 against a CRB of ~1e-5 m^2) fails by orders
-    # of magnitude. Seed 0 as in `harness paper`; at 10 dB one trial split a target into
-    # two unresolved estimates and left another out before the unresolved pair was merged.
+    # systems within 1.2x of their joint CRB for every target at 10, 20 and 30 dB. 1,000
+    # trials: an MSE of 2-D errors has a relative standard error of about 1 / sqrt(1000) =
+    # 3 %, so an efficient estimator sits far below 1.2 and a gross error in a single trial
+    # (a target left out, ~1 m^2 against a CRB of ~1e-5 m^2) fails by orders of magnitude.
+    # Seed 0 as in `harness paper`; at 10 dB, before the weakest estimate was re-seated, one
+    # trial in 200 split a target into two unresolved estimates and another in 1,000 spent
+    # a slot on a sidelobe 2.5 m from a target, each leaving target 4 out.
     from dataclasses import replace
 
     from harness.localize.direct import direct_estimate
@@ -54,7 +55,7 @@ def test_two_cooperators_reach_their_three_system_crb():
     streams = np.random.SeedSequence(0).spawn(2)[1].spawn(len(snrs))
     extra = np.random.SeedSequence(0).spawn(5)[4].spawn(len(snrs))
     codes_x = cooperator_codes(0, 1, setup)
-    T = 200
+    T = 1000
     for snr in (10, 20, 30):
         i = snrs.index(snr)
         tr = simulate_trials(setup, float(snr), T, np.random.default_rng(streams[i]), codes)

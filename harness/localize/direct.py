@@ -960,8 +960,9 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
             a, b = m.phases(nu[:, s], u[act, :n])
             res[s] = m.residual(y if act.size == F else y[act], amp[act, s, :n], a, b)
     # With a known count, two estimates that no system resolves (within one delay cell of every
-    # system and one beamwidth) may be one target the fit split while another is left out: the
-    # weaker moves to the residual's strongest peak where that explains the data better. (With
+    # system and one beamwidth) may be one target the fit split while another is left out, and
+    # a strong target's sidelobe can take a slot too: the weaker of such a pair, else the
+    # weakest, moves to the residual's strongest peak where that explains the data better. (With
     # CFAR the same test re-seated or dropped next to nothing in junction, 60 s: Pd 0.946 ->
     # 0.947, false per frame 0.126 -> 0.128, for 23 % more time in rush_hour.)
     if eta is None:
@@ -1029,17 +1030,22 @@ def _unresolved_weaker(r, u, amp, q, df, count, weights, chips, num_antennas: in
 
 
 def _reseat_unresolved(joint, ys, grid, r, u, amp, theta, count, prior_used, *, max_iterations: int) -> None:
-    """Re-seat the weaker of each frame's unresolved pair (:func:`_unresolved_weaker`), in place.
+    """Re-seat the weaker of each frame's unresolved pair (:func:`_unresolved_weaker`), or its
+    weakest estimate, in place.
 
-    The weaker estimate is taken out and the others refitted; its slot goes to the strongest
-    peak of the combined statistic of that residual (one delay window), and the frame keeps
-    the re-seated fit where its cost is lower than the split fit's: a target the split pair
-    left out. The count does not change (a known count).
+    That estimate is taken out and the others refitted; its slot goes to the strongest peak of
+    the combined statistic of that residual (one delay window), and the frame keeps the
+    re-seated fit where its cost is lower: a target the split pair or a sidelobe left out.
+    The count does not change (a known count).
     """
     chips = np.array([y.shape[2] for y in ys], dtype=float)
     N = ys[0].shape[1]
     j = _unresolved_weaker(r, u, amp, joint.q, joint.df, count, joint.weights, chips, N)
-    fr = np.flatnonzero(j >= 0)
+    # elsewhere the weakest estimate (a sidelobe of a strong target can take a slot too)
+    snr = np.where(np.arange(r.shape[1]) < count[:, None], (np.abs(amp) ** 2 * joint.weights[:, :, None]).sum(1),
+                   np.inf)
+    j = np.where(j >= 0, j, np.argmin(snr, axis=1))
+    fr = np.flatnonzero(count >= 2)
     for n in np.unique(count[fr]):
         idx = fr[count[fr] == n]
         sub = joint.take(idx)
