@@ -321,24 +321,29 @@ def test_search_threshold_is_per_frame_whatever_the_frames_share():
     assert not np.allclose(eta[0], eta[1])
 
 
-def test_a_metre_of_pose_error_does_not_split_targets():
-    # The cooperator 8 m behind the radar, reported off by a metre: its bi-static paths bend by
-    # centimetres against the linearised calibration (|dq|^2 / 2|q|), many standard deviations of
-    # these strong targets' delays, so a fit that linearised the pose split each target into a
-    # mono-static and a bi-static estimate (44 % of frames had an extra detection). The fit takes
-    # the pose exactly: at pfa 1e-3 about 0.3 of the 300 frames should have one; at most 2 %.
+@pytest.mark.parametrize("coop, bi_gain", [((-8.0, 3.0), 1.0), ((10.0, -20.0), 3.0)], ids=["behind", "aside"])
+def test_a_metre_of_pose_error_neither_splits_nor_loses_targets(coop, bi_gain):
+    # Cooperators reported off by a metre (both vehicles, per axis). Behind the radar (8 m) the
+    # bi-static paths bend by centimetres against a linearised calibration (|dq|^2 / 2|q|),
+    # many standard deviations of these strong targets' delays: a fit that linearised the pose
+    # split each target into a mono-static and a bi-static estimate (44 % of frames had an
+    # extra detection). Aside, a tail error of 3 m puts the bi-static echo more than a chip of
+    # path from where the reported geometry does: a calibration started at zero has no gradient
+    # towards it and the frame stopped after its first target (5 % of frames). At pfa 1e-3
+    # about 0.3 of the 300 frames should have an extra detection; at most 2 % either way.
     from harness.scene.pose import PoseUncertainty
 
     rng = np.random.default_rng(1)
     F, radar = 300, np.zeros(2)
-    coop = np.array([-8.0, 3.0])
+    coop = np.asarray(coop)
     targets = np.array([[15.0, 2.0], [30.0, -6.0], [22.0, 8.0]])
-    ys, codes, tx, _ = _simulate(rng, targets, radar, [coop], np.array([[30.0, 20.0, 10.0]] * 2), 1.0, F)
+    amps = np.array([[30.0, 20.0, 10.0], [30.0 * bi_gain, 20.0 * bi_gain, 10.0 * bi_gain]])
+    ys, codes, tx, _ = _simulate(rng, targets, radar, [coop], amps, 1.0, F)
     reported = coop + rng.normal(0, np.sqrt(2) * 1.0, size=(F, 2))  # both vehicles 1 m per axis
     pose = PoseUncertainty(position_std_m=1.0, heading_std_rad=0.0, clock_std_s=1e-12)
     est = direct_estimate(ys, codes, bandwidth_hz=BW, radar_xy=radar, coop_xy=reported[:, None], detection="cfar",
                           pose=pose)
     assert np.mean(est.count > 3) <= 0.02, np.mean(est.count > 3)
-    assert np.mean(est.count == 3) >= 0.95
+    assert np.mean(est.count < 3) <= 0.02, np.mean(est.count < 3)
     hit = match_to_truth(np.where(np.isnan(est.xy_m[:, :3]), 1e3, est.xy_m[:, :3]), tx)[1]
     assert np.median(np.sqrt(hit)) < 0.05  # metres: the mono-static system places them

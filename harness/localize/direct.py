@@ -468,20 +468,32 @@ def _offset_windows(q, df, grid, pose):
     return np.floor(2.0 * path_std_m / cell_m).astype(int)
 
 
-def _max_along_delay(pw, m_tau, windows):
-    """Running maximum over +-w delay cells (circular) of grids (F, M_theta M_tau), w (F,) per frame."""
+def _max_along_delay(pw, m_tau, windows, *, with_shift: bool = False):
+    """Running maximum over +-w delay cells (circular) of grids (F, M_theta M_tau), w (F,) per frame.
+
+    With ``with_shift`` also the shift (F, M_theta M_tau) int8, in delay cells, from each cell
+    to the cell the maximum came from, as a normalised-delay offset times M_tau (a cell's FFT
+    bin is ``-nu M_tau``: the maximum ``h`` bins down is ``+h`` cells of delay up).
+    """
     w_max = int(windows.max(initial=0))
     if w_max == 0:
-        return pw
+        return (pw, np.zeros(pw.shape, np.int8)) if with_shift else pw
     g = pw.reshape(len(pw), -1, m_tau)
     out = g.copy()
+    shift = np.zeros(g.shape, np.int8) if with_shift else None
     for h in range(1, w_max + 1):
         on = (windows >= h)[:, None, None]
-        np.maximum(out, np.where(on, np.maximum(np.roll(g, h, axis=2), np.roll(g, -h, axis=2)), 0), out=out)
+        for sign in (1, -1):
+            cand = np.where(on, np.roll(g, sign * h, axis=2), 0)
+            if with_shift:
+                shift[cand > out] = sign * h
+            np.maximum(out, cand, out=out)
+    if with_shift:
+        return out.reshape(pw.shape), shift.reshape(pw.shape)
     return out.reshape(pw.shape)
 
 
-def _statistic_peaks(zs, scales, maps, grid, windows=None, folds: int = 1):
+def _statistic_peaks(zs, scales, maps, grid, windows=None, folds: int = 1, *, with_shift: bool = False):
     """Peak of the combined statistic T(r, u) per frame, with sub-cell offsets.
 
     ``zs`` de-spread residuals per system (F, N, L_s); ``scales`` (F, S + 1) the weight of
@@ -504,18 +516,24 @@ def _statistic_peaks(zs, scales, maps, grid, windows=None, folds: int = 1):
     mono_cells = (np.arange(m_theta)[:, None] * m_tau + (m_tau - np.arange(m_r)) % m_tau).ravel()
     out_r = np.empty((F, folds))
     out_t = np.empty((F, folds))
+    out_s = np.zeros((F, folds, len(zs) - 1))  # each bi-static system's delay shift at the peak, cells
     scales = scales.astype(np.float32)
     for s0 in range(0, F, chunk):
         sl = slice(s0, min(F, s0 + chunk))
         n = sl.stop - sl.start
         total = None
+        shifts = []
         for s, z in enumerate(zs):
             g = scipy.fft.fft(z[sl].astype(np.complex64), n=m_tau, axis=2)
             g = scipy.fft.fft(g, n=m_theta, axis=1, overwrite_x=True).reshape(n, -1)
             pw = g.real**2 + g.imag**2
             pw *= scales[sl, s, None]
             if s > 0 and windows is not None:
-                pw = _max_along_delay(pw, m_tau, windows[sl, s - 1])
+                if with_shift:
+                    pw, sh = _max_along_delay(pw, m_tau, windows[sl, s - 1], with_shift=True)
+                    shifts.append(sh)
+                else:
+                    pw = _max_along_delay(pw, m_tau, windows[sl, s - 1])
             if s == 0:
                 total = pw[:, mono_cells]
                 continue
@@ -533,6 +551,11 @@ def _statistic_peaks(zs, scales, maps, grid, windows=None, folds: int = 1):
                            it * m_r + np.maximum(ir - 1, 0), it * m_r + np.minimum(ir + 1, m_r - 1)], axis=1)
             d_t, d_r = _peak_offsets(np.sqrt(np.take_along_axis(total, nb, axis=1).astype(float)))
             out_r[sl, j], out_t[sl, j] = ir + d_r, it + d_t
+            for s, sh in enumerate(shifts):  # at the bi-static cell below the peak's polar cell
+                lo = maps[s][0][sl][np.arange(n), flat]
+                out_s[sl, j, s] = sh[np.arange(n), lo]
+    if with_shift:
+        return out_r, out_t, out_s
     return out_r, out_t
 
 
@@ -871,7 +894,12 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
     for k in range(K):
         res_z = [m.s.conj()[:, None, :] * y for y, m in zip(res, cur.models)]
         sub_maps = maps if act.size == F else [tuple(x[act] for x in m) for m in maps]
-        i_r, i_t = _statistic_peaks(res_z, cur.weights / norms[act], sub_maps, grid, windows[act], folds)
+        warm = k == 0 and cur.fits_offsets and windows.max(initial=0) > 0
+        if warm:
+            i_r, i_t, i_s = _statistic_peaks(res_z, cur.weights / norms[act], sub_maps, grid, windows[act], folds,
+                                             with_shift=True)
+        else:
+            i_r, i_t = _statistic_peaks(res_z, cur.weights / norms[act], sub_maps, grid, windows[act], folds)
         rc, uc = _to_params(i_r, i_t, folds * m_tau, m_theta, dr_m)  # (F, folds): each fold's peak
         if folds > 1:  # and each peak's alias in the nearest fold
             rc = np.concatenate([rc, np.mod(rc, dr_m * m_tau)], axis=1)
@@ -915,6 +943,8 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
         else:
             j = np.zeros((act.size, 1), dtype=int)
         rk, uk = np.take_along_axis(rc, j, 1)[:, 0], np.take_along_axis(uc, j, 1)[:, 0]
+        if warm:  # the bi-static shift at the chosen peak (an alias: its fold's peak)
+            sh0 = i_s[np.arange(len(i_s)), j[:, 0] % folds]
         stat = np.take_along_axis(stats, j, 1)[:, 0]
         ak = np.take_along_axis(gc, j[:, None], 2)[:, :, 0] / norms[act]
         if eta is not None:
@@ -929,7 +959,18 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
                 cur = cur.take(keep)
                 res, res_z = [x[keep] for x in res], [x[keep] for x in res_z]
                 rk, uk, ak = rk[keep], uk[keep], ak[keep]
+                if warm:
+                    sh0 = sh0[keep]
         r[act, k], u[act, k], amp[act, :, k] = rk, uk, ak
+        theta_warm = None
+        if warm:
+            # A second start for the first detection's calibration: where the search found its
+            # bi-static power (beyond a chip of path the fit has no gradient towards the echo),
+            # the shift spread over theta as the prior would (the least-cost theta giving it).
+            g_c = cur.offset_jac(rk[:, None], uk[:, None], theta[act])[:, :, 0]  # (F, S, 3)
+            cov = np.linalg.inv(cur.theta_precision())
+            sg = np.einsum("fscd,fsd->fsc", cov, g_c)
+            theta_warm = sg * ((sh0 / m_tau) / np.maximum(np.einsum("fsc,fsc->fs", g_c, sg), 1e-300))[..., None]
         count[act] = k + 1
         n = k + 1
         if cur.fits_offsets:
@@ -946,8 +987,12 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
             # leftover from masking the next. Later ones start the joint fit, which refines them.
             single = _Joint(res_z, [_power(y) for y in res], cur.models, cur.q, df, cur.weights, pose,
                             cur.prior_scale)
-            r[act, :1], u[act, :1], amp[act, :, :1], theta[act], _ = single.lm(
-                r[act, :1], u[act, :1], amp[act, :, :1], theta[act], iterations=_SINGLE_ITERATIONS)
+            fit0 = single.lm(r[act, :1], u[act, :1], amp[act, :, :1], theta[act], iterations=_SINGLE_ITERATIONS)
+            if theta_warm is not None:  # the start that explains the data better
+                fit1 = single.lm(r[act, :1], u[act, :1], amp[act, :, :1], theta_warm, iterations=_SINGLE_ITERATIONS)
+                better = fit1[-1] < fit0[-1]
+                fit0 = tuple(np.where(better.reshape((-1,) + (1,) * (a.ndim - 1)), b, a) for a, b in zip(fit0, fit1))
+            r[act, :1], u[act, :1], amp[act, :, :1], theta[act], _ = fit0
         last = n == K
         if n > 1:
             r[act, :n], u[act, :n], amp[act, :, :n], theta[act], _ = _fit(
