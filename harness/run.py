@@ -39,7 +39,7 @@ from harness.config import Scenario
 from harness.frames import FrameBatch, choose_egos, concatenate_frames, make_frames, required_context_range_m
 from harness.io.parquet import TableStreams, table_stream
 from harness.io.results import FRAME_COLUMNS, GOSPA_COLUMNS, TARGET_COLUMNS, CsvStream, write_json
-from harness.localize.direct import direct_block_frames, direct_task
+from harness.localize.direct import direct_block_frames, direct_task, search_folds
 from harness.localize.estimate import Estimates, block_frames, estimate_task
 from harness.localize.parallel import WorkerMemory, peak_rss_mb, process_pool, resolve_workers, stop_pool
 from harness.localize.geometry import bistatic_location, mono_location
@@ -243,8 +243,7 @@ def start_frames(batch: FrameBatch, *, scenario: Scenario, options: LocalizerOpt
         has_coop = (batch.coop_id != "") & (True if cfar else batch.visible_bi.any(1))  # where coop is reported
         k_union = np.where(has_coop, options.max_targets if cfar else coop_truth(batch).sum(1), 0)
         # delay windows the cfar search covers (direct_estimate's search_range_m)
-        r_unamb = SPEED_OF_LIGHT_M_S * L / (2.0 * bw)
-        folds = max(1, int(np.ceil(radar.max_echo_range_m / r_unamb - 0.01))) if cfar else 1
+        folds = search_folds(radar.max_echo_range_m if cfar else None, SPEED_OF_LIGHT_M_S * L / (2.0 * bw))
         # The localizer knows only the reported geometry (harness.scene.pose).
         for (k, s_f), idx in _groups(k_union, batch.num_coops):
             if k == 0 or s_f == 0:

@@ -137,8 +137,7 @@ def test_cfar_fits_grouped_by_memory_change_nothing(monkeypatch):
 
     grouped_d, grouped_e = run()
     assert grouped_d.count.max() >= 2 and grouped_e.count.max() >= 2  # joint fits happened
-    monkeypatch.setattr(D, "_FIT_BYTES", 1)
-    monkeypatch.setattr(E, "FIT_BYTES", 1)
+    monkeypatch.setattr(E, "FIT_BYTES", 1)  # both estimators group their fits by it
     single_d, single_e = run()
     for name in ("xy_m", "amplitude", "noise_var", "count", "calibration_info"):
         np.testing.assert_array_equal(getattr(grouped_d, name), getattr(single_d, name), err_msg=name)

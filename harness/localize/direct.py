@@ -55,15 +55,16 @@ import scipy.fft
 
 from harness.localize import detect
 from harness.localize.detect import DEFAULT_PFA
-from harness.localize.estimate import (DEFAULT_GRID, DEFAULT_MAX_TARGETS, GRID_CELLS, _Model, _peak_offsets, _power,
-                                       block_frames, detection_count)
+from harness.localize.estimate import (CFAR_BLOCK, DEFAULT_GRID, DEFAULT_MAX_TARGETS, GRID_CELLS, _Model,
+                                       _peak_offsets, _power, block_frames, detection_count, fit_group_frames)
 from harness.localize.parallel import peak_rss_mb
 from harness.localize.geometry import radar_to_world, world_to_radar
 from harness.radar.signal import cis_powers, weighted_grams
 from harness.radar.waveform import SPEED_OF_LIGHT_M_S, code_spectrum
 from harness.scene.pose import PoseUncertainty, baseline_covariance
 
-__all__ = ["DirectEstimates", "direct_estimate", "direct_task", "search_threshold", "direct_block_frames"]
+__all__ = ["DirectEstimates", "direct_estimate", "direct_task", "search_threshold", "direct_block_frames",
+           "search_folds"]
 
 #: cos(theta) is kept above this in the bi-static delay's derivative in u, which grows as
 #: 1 / cos(theta) at endfire (u = +-1).
@@ -75,15 +76,23 @@ _REDETECT_RATIO = 30.0
 _SINGLE_ITERATIONS = 20
 
 
-#: Bytes of Gauss-Newton matrices one joint fit holds at a time (:func:`_fit`): a block's
-#: frames are fitted in groups below it, so crowded frames do not need small blocks.
-_FIT_BYTES = 48 * 2**20
 #: Bytes of a CFAR block's cell maps (:func:`_bi_cell_maps`, 12 bytes per polar cell and
-#: cooperator: 144 KiB a frame at the defaults, three windows of 128 x 32 cells).
+#: cooperator: 144 KiB a frame at the defaults, three windows of 128 x 32 cells). A block
+#: has at most :data:`harness.localize.estimate.CFAR_BLOCK` frames: beyond, the per-call
+#: overhead is already amortised (rush_hour's frames, one process: 139, 250, 378 and 374
+#: frames/s at 31, 128, 512 and 2048).
 _SEARCH_BYTES = 96 * 2**20
-#: Frames per CFAR block at most: beyond, the per-call overhead is already amortised
-#: (rush_hour's frames, one process: 139, 250, 378 and 374 frames/s at 31, 128, 512 and 2048).
-CFAR_BLOCK = 512
+
+
+def search_folds(search_range_m: float | None, unambiguous_range_m: float) -> int:
+    """Mono-static delay windows :func:`direct_estimate` searches for ``search_range_m``.
+
+    Whole windows; one that would only add the last 1 % of R is left out (R = 49.97 m at the
+    paper's L and bandwidth: a search to 150 m is three windows, not four). None: one.
+    """
+    if search_range_m is None:
+        return 1
+    return max(1, int(np.ceil(search_range_m / unambiguous_range_m - 0.01)))
 
 
 def direct_block_frames(num_targets: int, num_systems: int = 2, *, detection: str = "known",
@@ -104,13 +113,14 @@ def direct_block_frames(num_targets: int, num_systems: int = 2, *, detection: st
 
 
 def _fit(joint: "_Joint", r, u, amp, theta, *, iterations: int):
-    """``joint.lm`` in groups of frames whose normal matrices stay within :data:`_FIT_BYTES`.
+    """``joint.lm`` in groups of frames whose normal matrices stay within
+    :data:`harness.localize.estimate.FIT_BYTES` (:func:`~harness.localize.estimate.fit_group_frames`).
 
     Every step of the fit is per frame, so the groups change nothing but the memory.
     """
     F, n_sys, K = amp.shape
     P = 2 * n_sys + 2 + (n_sys - 1 if joint.fits_offsets else 0)
-    step = max(1, _FIT_BYTES // (32 * (P * K) ** 2))  # the 5-D matrix, its square copy, the solve's
+    step = fit_group_frames(P * K)
     if F <= step:
         return joint.lm(r, u, amp, theta, iterations=iterations)
     parts = [joint.take(np.arange(i, min(F, i + step))).lm(r[i:i + step], u[i:i + step], amp[i:i + step],
@@ -752,9 +762,7 @@ def direct_estimate(
     r_unamb = SPEED_OF_LIGHT_M_S / (2.0 * df[0])
     if search_range_m is not None and not (np.isfinite(search_range_m) and search_range_m > 0):
         raise ValueError(f"search_range_m must be finite and positive, got {search_range_m}")
-    # whole windows; one that would only add the last 1 % of R is left out (R = 49.97 m at
-    # the paper's L and bandwidth: a search to 150 m is three windows, not four)
-    folds = 1 if search_range_m is None else max(1, int(np.ceil(search_range_m / r_unamb - 0.01)))
+    folds = search_folds(search_range_m, r_unamb)
 
     # One window's threshold for any number of folds: the folds share the mono-static field and
     # a far fold must beat the nearest (_pick_fold), so the search's noise peaks are those of
@@ -805,10 +813,10 @@ _FOLD_PFA = 1e-3
 _FOLD_ITERATIONS = 5
 
 
-def _candidate_stats(joint, res_z, noise, r, u, theta=None):
+def _candidate_stats(joint, res_z, noise, r, u, theta):
     """Combined statistic (F, C) and matched filters (F, S + 1, C) at candidates (r, u) (F, C),
-    the bi-static delays under the frames' calibration ``theta`` (F, S, 3) where given."""
-    nu, _, _ = _delays(r, u, joint.q, joint.df) if theta is None else joint.model_delays(r, u, theta)
+    the bi-static delays under the frames' calibration ``theta`` (F, S, 3)."""
+    nu, _, _ = joint.model_delays(r, u, theta)
     g = np.empty((r.shape[0], len(joint.models), r.shape[1]), dtype=complex)
     stats = np.zeros(r.shape)
     for s, m in enumerate(joint.models):
@@ -924,8 +932,8 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
                                 [m.take(far) for m in cur.models], cur.q[far], df, cur.weights[far], pose,
                                 cur.prior_scale[far])
                 cost = []
+                th_far = theta[act[far]]
                 for h in range(3):
-                    th_far = theta[act[far]]
                     _, g0 = _candidate_stats(single, single.zs, noise[far], pair_r[:, h:h + 1], pair_u[:, h:h + 1],
                                              th_far)
                     cost.append(single.lm(pair_r[:, h:h + 1], pair_u[:, h:h + 1], g0 / norms[act][far][:, :, None],
@@ -1053,12 +1061,13 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
 
 
 
-def _unresolved_weaker(r, u, amp, q, df, count, weights, chips, num_antennas: int) -> np.ndarray:
+def _unresolved_weaker(r, u, snr, q, df, count, chips, num_antennas: int) -> np.ndarray:
     """Per frame, the weaker estimate of a pair that no system resolves, or -1: (F,) int.
 
     A pair is unresolved when its delays are within one cell (a chip) of each other in every
     system and its DOAs within one beamwidth (``2 / N`` in sin(DOA)): no system's data could
-    tell it from one target. Of all such pairs' members the weakest (combined SNR) is named.
+    tell it from one target. Of all such pairs' members the weakest (``snr`` (F, K), the
+    combined SNR, inf beyond a frame's count) is named.
     """
     F, K = r.shape
     valid = np.arange(K) < count[:, None]
@@ -1068,7 +1077,6 @@ def _unresolved_weaker(r, u, amp, q, df, count, weights, chips, num_antennas: in
     cells = np.minimum(cells, chips[None, :, None, None] - np.mod(cells, chips[None, :, None, None]))
     close = np.all(cells < 1.0, axis=1) & (np.abs(uu[:, :, None] - uu[:, None, :]) * num_antennas / 2 < 1.0)
     close &= valid[:, :, None] & valid[:, None, :] & ~np.eye(K, dtype=bool)
-    snr = np.where(valid, (np.abs(amp) ** 2 * weights[:, :, None]).sum(1), np.inf)
     snr = np.where(close.any(2), snr, np.inf)
     j = np.argmin(snr, axis=1)
     return np.where(np.isfinite(snr[np.arange(F), j]), j, -1)
@@ -1085,10 +1093,10 @@ def _reseat_unresolved(joint, ys, grid, r, u, amp, theta, count, prior_used, *, 
     """
     chips = np.array([y.shape[2] for y in ys], dtype=float)
     N = ys[0].shape[1]
-    j = _unresolved_weaker(r, u, amp, joint.q, joint.df, count, joint.weights, chips, N)
-    # elsewhere the weakest estimate (a sidelobe of a strong target can take a slot too)
     snr = np.where(np.arange(r.shape[1]) < count[:, None], (np.abs(amp) ** 2 * joint.weights[:, :, None]).sum(1),
-                   np.inf)
+                   np.inf)  # combined, of each estimate
+    j = _unresolved_weaker(r, u, snr, joint.q, joint.df, count, chips, N)
+    # elsewhere the weakest estimate (a sidelobe of a strong target can take a slot too)
     j = np.where(j >= 0, j, np.argmin(snr, axis=1))
     fr = np.flatnonzero(count >= 2)
     for n in np.unique(count[fr]):

@@ -42,6 +42,7 @@ from harness.radar.signal import cis_powers, weighted_grams
 from harness.radar.waveform import code_spectrum
 
 __all__ = ["Estimates", "estimate", "ESTIMATORS", "DETECTIONS", "DEFAULT_GRID", "DEFAULT_MAX_TARGETS", "FRAME_BLOCK",
+           "CFAR_BLOCK", "fit_group_frames",
            "block_frames"]
 
 EstimatorName = Literal["fft", "nomp"]
@@ -103,8 +104,17 @@ def _grid_to_params(idx_tau, idx_theta, m_tau: int, m_theta: int):
 #: Frames per block of a CFAR search at most (:func:`block_frames`): its counts are mostly far
 #: below the cap, and its fits go in groups of bounded memory (:func:`_refine`).
 CFAR_BLOCK = 512
-#: Bytes of normal matrices one joint fit holds at a time (:func:`_refine`).
+#: Bytes of normal matrices one joint fit holds at a time (:func:`fit_group_frames`).
 FIT_BYTES = 48 * 2**20
+
+
+def fit_group_frames(unknowns: int) -> int:
+    """Frames whose joint fit of ``unknowns`` real parameters each stays within :data:`FIT_BYTES`.
+
+    A fit holds about four copies of each frame's dense normal matrix (the assembly, its square
+    form, the solve's), 8 bytes an entry.
+    """
+    return max(1, FIT_BYTES // (32 * int(unknowns) ** 2))
 
 
 def block_frames(num_targets: int, *, detection: str = "known") -> int:
@@ -129,7 +139,7 @@ def _refine(model, z, yy, nu, u, amp, *, phases, prev=None, **kw):
     """``model.joint_refine`` in groups of frames whose normal matrices stay within
     :data:`FIT_BYTES`; every step is per frame, so the groups change nothing but the memory."""
     F, K = nu.shape
-    step = max(1, FIT_BYTES // (32 * (4 * K) ** 2))
+    step = fit_group_frames(4 * K)
     if F <= step:
         return model.joint_refine(z, yy, nu, u, amp, phases=phases, prev=prev, **kw)
     parts = []
