@@ -218,22 +218,16 @@ def bistatic_delay_var_s2(targets_xy, radar_xy, coop_xy, unc: PoseUncertainty) -
     """
     t, r, c = _geometry(targets_xy, radar_xy, coop_xy)
     bvec = c - r
-    e_b = _unit(bvec)[:, None, :]
-    e_c = _unit(t - c[:, None, :])
-    g = -(e_c + e_b) / C0                                          # (F, K, 2), s / m
-    n = np.stack([-e_b[..., 1], e_b[..., 0]], -1)
-    base2 = np.sum(bvec**2, axis=-1)[:, None]
-    gn = np.sum(g * n, axis=-1)
-    var = 2 * unc.position_std_m**2 * np.sum(g**2, axis=-1) + unc.heading_std_rad**2 * base2 * gn**2
-    return var + unc.clock_std_s**2
+    g = -(_unit(t - c[:, None, :]) + _unit(bvec)[:, None, :]) / C0  # (F, K, 2), s / m
+    return np.einsum("fki,fij,fkj->fk", g, baseline_covariance(bvec, unc), g) + unc.clock_std_s**2
 
 
 def baseline_covariance(baseline_xy, unc: PoseUncertainty) -> np.ndarray:
     """``S_b``, the covariance of a cooperator's believed position relative to the ego, (..., 2, 2), m^2.
 
     ``2 s_p^2 I + s_h^2 |b|^2 n n^T`` (module docstring): both vehicles' position errors and
-    the heading error across the baseline ``b`` (..., 2), ``n`` its unit normal. The same
-    matrix as in :func:`bistatic_delay_var_s2`, which projects it on the delay's gradient.
+    the heading error across the baseline ``b`` (..., 2), ``n`` its unit normal.
+    :func:`bistatic_delay_var_s2` projects it on the delay's gradient.
     """
     b = np.asarray(baseline_xy, dtype=float)
     base2 = np.sum(b**2, -1)
