@@ -156,7 +156,14 @@ def summary_stats(err_m) -> dict[str, float]:
 
 #: Columns of ``summary.csv``.
 SUMMARY_COLUMNS = ["method", "frames", "targets", "rmse_m", "median_m", "p90_m", "p95_m", "gain_vs_mono",
-                   "median_err_over_crb", "rmse_rel_m", "median_rel_m", "p95_rel_m", "median_err_rel_over_crb"]
+                   "gain_vs_bi", "median_err_over_crb", "rmse_rel_m", "median_rel_m", "p95_rel_m",
+                   "median_err_rel_over_crb"]
+
+
+#: The single systems each method is compared with on the same targets (``gain_vs_<ref>``):
+#: the methods' own RMSEs average over different targets (coop's over every target either
+#: system sees, bi's over those with both legs clear), the gains over the targets both localized.
+_GAIN_REFS = ("mono", "bi")
 
 
 def median_ratio(err_m, crb_m) -> float:
@@ -195,7 +202,9 @@ class ErrorAccumulator:
         self._err_rel: list[np.ndarray] = []
         self._ratio_rel: list[np.ndarray] = []  # err_rel / crb_rel per row
         self._frames = np.zeros(len(self.methods), dtype=np.int64)
-        self._pair_ss = np.zeros((len(self.methods), 2))  # sum err_mono^2, sum err^2 over common targets
+        # the paired references of gain_vs_mono, gain_vs_bi: sum err_ref^2, sum err^2 over the targets both localized
+        self._refs = {name: self.methods.index(name) if name in self.methods else None for name in _GAIN_REFS}
+        self._pair_ss = np.zeros((len(self.methods), len(_GAIN_REFS), 2))
 
     def add(self, *, time_s, method, err_m, frame, slot, crb_m=None, err_rel_m=None, crb_rel_m=None) -> None:
         """Add one chunk of rows covering whole frames.
@@ -230,17 +239,17 @@ class ErrorAccumulator:
             self._ratio_rel.append(np.where(crb_rel > 0, err_rel / crb_rel, np.nan))
         self._err_rel.append(err_rel)
         key = np.asarray(frame, dtype=np.int64) * (int(np.max(slot, initial=0)) + 1) + np.asarray(slot)
-        ref = self.methods.index("mono") if "mono" in self.methods else None
         for m in range(len(self.methods)):
             sel = method == m
             self._frames[m] += np.unique(np.asarray(frame)[sel]).size
-            if ref is None:
-                continue
-            r = method == ref
-            _, i_ref, i_m = np.intersect1d(key[r], key[sel], return_indices=True)
-            e_ref, e_m = err[r][i_ref], err[sel][i_m]
-            ok = np.isfinite(e_ref) & np.isfinite(e_m)
-            self._pair_ss[m] += (np.sum(e_ref[ok] ** 2), np.sum(e_m[ok] ** 2))
+            for j, ref in enumerate(self._refs.values()):
+                if ref is None:
+                    continue
+                r = method == ref
+                _, i_ref, i_m = np.intersect1d(key[r], key[sel], return_indices=True)
+                e_ref, e_m = err[r][i_ref], err[sel][i_m]
+                ok = np.isfinite(e_ref) & np.isfinite(e_m)
+                self._pair_ss[m, j] += (np.sum(e_ref[ok] ** 2), np.sum(e_m[ok] ** 2))
 
     def _columns(self):
         cat = lambda xs, dt: np.concatenate(xs) if xs else np.empty(0, dt)  # noqa: E731
@@ -253,7 +262,7 @@ class ErrorAccumulator:
 
     def summary(self):
         """Columns :data:`SUMMARY_COLUMNS`: ``method, frames, targets, rmse_m, median_m, p90_m,
-        p95_m, gain_vs_mono, median_err_over_crb`` of the absolute error, then ``rmse_rel_m, median_rel_m,
+        p95_m, gain_vs_mono, gain_vs_bi, median_err_over_crb`` of the absolute error, then ``rmse_rel_m, median_rel_m,
         p95_rel_m, median_err_rel_over_crb`` of the relative one."""
         import pandas as pd
 
@@ -263,9 +272,10 @@ class ErrorAccumulator:
         rel = np.concatenate(self._err_rel) if self._err_rel else np.empty(0)
         ratio_rel = np.concatenate(self._ratio_rel) if self._ratio_rel else np.empty(0)
         for m, (name, err) in enumerate(self.errors().items()):
-            ss_ref, ss = self._pair_ss[m]
+            gains = {f"gain_vs_{ref}": np.sqrt(ss_ref / ss) if ss > 0 and self._refs[ref] is not None else np.nan
+                     for ref, (ss_ref, ss) in zip(_GAIN_REFS, self._pair_ss[m])}
             rows.append({"method": name, "frames": int(self._frames[m]), "targets": int(np.isfinite(err).sum()),
-                         **summary_stats(err), "gain_vs_mono": np.sqrt(ss_ref / ss) if ss > 0 else np.nan,
+                         **summary_stats(err), **gains,
                          "median_err_over_crb": median_ratio(ratio[method == m], np.ones(int(np.sum(method == m)))),
                          **relative_stats(rel[method == m]),
                          "median_err_rel_over_crb": median_ratio(ratio_rel[method == m],

@@ -54,6 +54,14 @@ def test_outputs_complete(small_run):
     np.testing.assert_allclose(s[common].to_numpy(float), again[common].to_numpy(float), rtol=1e-7)
     np.testing.assert_allclose(pd.read_csv(out / "timeseries.csv").iloc[:, 2:].to_numpy(float),
                                timeseries(out / "targets.csv", bin_s=5).iloc[:, 2:].to_numpy(float), rtol=1e-7)
+    # the paired gains: over the targets both methods localized, from the rows themselves
+    key = ["time_s", "ego_id", "target_id"]
+    for ref in ("mono", "bi"):
+        both = t[t.method == "coop"].merge(t[t.method == ref], on=key, suffixes=("", "_ref")).dropna(
+            subset=["err_m", "err_m_ref"])
+        want = np.sqrt((both.err_m_ref ** 2).mean() / (both.err_m ** 2).mean())
+        np.testing.assert_allclose(s.set_index("method").loc["coop", f"gain_vs_{ref}"], want, rtol=1e-6)
+        np.testing.assert_allclose(s.set_index("method").loc[ref, f"gain_vs_{ref}"], 1.0, rtol=1e-12)
     # summary counts equal the rows of targets.csv
     assert s.set_index("method")["targets"].to_dict() == t.groupby("method").err_m.count().to_dict()
     ts = pd.read_csv(out / "timeseries.csv")

@@ -134,7 +134,8 @@ def summarize(targets_csv: str | os.PathLike, methods=None) -> pd.DataFrame:
         Columns :data:`harness.metrics.SUMMARY_COLUMNS` (``..._rel_m``: of ``err_rel_m``);
         ``frames`` counts distinct (time, ego) pairs with at least one estimate of that
         method; ``gain_vs_mono`` is RMSE(mono) / RMSE(method) over the targets both
-        localized (same time, ego and target), so > 1 means better than mono-static alone.
+        localized (same time, ego and target), so > 1 means better than mono-static alone;
+        ``gain_vs_bi`` the same against the (first cooperator's) bi-static system.
     """
     cols = pd.read_csv(targets_csv, nrows=0).columns
     crb_cols = [c for c in (*CRB_COLUMN.values(), *CRB_REL_COLUMN.values()) if c in cols]
@@ -142,19 +143,21 @@ def summarize(targets_csv: str | os.PathLike, methods=None) -> pd.DataFrame:
     t = pd.read_csv(targets_csv, usecols=["time_s", "ego_id", "target_id", "method", "err_m", *rel_cols, *crb_cols],
                     dtype={"ego_id": str, "target_id": str})
     key = ["time_s", "ego_id", "target_id"]
-    mono = t[t["method"] == "mono"][key + ["err_m"]]
+    refs = {ref: t[t["method"] == ref][key + ["err_m"]] for ref in ("mono", "bi")}
     rows = []
     for method in methods or list(dict.fromkeys(t["method"])):
         g = t[t["method"] == method]
         frames = len(g[["time_s", "ego_id"]].drop_duplicates()) if len(g) else 0
-        both = g[key + ["err_m"]].merge(mono, on=key, suffixes=("", "_mono")).dropna()
-        gain = (np.sqrt(np.mean(both["err_m_mono"] ** 2)) / np.sqrt(np.mean(both["err_m"] ** 2))
-                if len(both) and np.any(both["err_m"] > 0) else np.nan)
+        gains = {}
+        for ref, other in refs.items():
+            both = g[key + ["err_m"]].merge(other, on=key, suffixes=("", "_ref")).dropna()
+            gains[f"gain_vs_{ref}"] = (np.sqrt(np.mean(both["err_m_ref"] ** 2)) / np.sqrt(np.mean(both["err_m"] ** 2))
+                                       if len(both) and np.any(both["err_m"] > 0) else np.nan)
         crb, crb_rel = (g[col[method]].to_numpy() if col.get(method) in crb_cols else np.full(len(g), np.nan)
                         for col in (CRB_COLUMN, CRB_REL_COLUMN))
         err_rel = g["err_rel_m" if rel_cols else "err_m"].to_numpy()
         rows.append({"method": method, "frames": frames, "targets": int(g["err_m"].notna().sum()),
-                     **summary_stats(g["err_m"].to_numpy()), "gain_vs_mono": gain,
+                     **summary_stats(g["err_m"].to_numpy()), **gains,
                      "median_err_over_crb": median_ratio(g["err_m"].to_numpy(), crb),
                      **relative_stats(err_rel), "median_err_rel_over_crb": median_ratio(err_rel, crb_rel)})
     table = pd.DataFrame(rows, columns=SUMMARY_COLUMNS)
