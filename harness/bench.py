@@ -333,7 +333,7 @@ def run_bench(
         The swept method's detection rule; default the scenarios' (``localizer.detection``).
         With ``cfar`` and an estimator without it (``direct`` until it has one), the sweep
         runs what ``harness run`` runs then: the two-step localizer on each system's
-        detections. ``max_targets`` is ``max(20, 2 K)``.
+        detections. ``max_targets`` is ``max(DEFAULT_MAX_TARGETS, 2 K)``.
     snr_r_db : float
         Mono-static SNR (eq. 30) of the strongest target, dB; SNR_c is the paper's 30 dB.
     seed : int

@@ -231,7 +231,8 @@ class LocalizerConfig:
                 "(the paper's oracle)")
     pfa: float = _f(1e-3, "cfar: probability that a noise-only frame gives a detection, per system",
                     gt=0, le=0.1)
-    max_targets: int = _f(20, "cfar: most detections per frame and system", ge=1)
+    max_targets: int = _f(40, "cfar: most detections per frame and system (folded echoes "
+                          "from beyond max_range_m included)", ge=1)
     fold_prior: Literal["radar_equation", "none"] = _f(
         "radar_equation", "cfar: where an echo's range fold is not told by the delays, the power the radar "
                           "equation predicts at each fold decides it (harness.localize.ghosts): folded "

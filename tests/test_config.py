@@ -200,3 +200,13 @@ def test_readme_field_table_is_the_schema_table():
 def test_shipped_scenarios_load(path):
     sc = load_scenario(path)
     assert sc.name == path.stem
+
+
+def test_localizer_defaults_are_the_estimators_defaults():
+    # the YAML default and the functions' keyword default are one number (harness localize, bench)
+    from harness.config import LocalizerConfig
+    from harness.localize.detect import DEFAULT_PFA
+    from harness.localize.estimate import DEFAULT_MAX_TARGETS
+
+    cfg = LocalizerConfig()
+    assert (cfg.max_targets, cfg.pfa) == (DEFAULT_MAX_TARGETS, DEFAULT_PFA)

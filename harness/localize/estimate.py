@@ -49,9 +49,13 @@ EstimatorName = Literal["fft", "nomp"]
 ESTIMATORS: tuple[str, ...] = ("fft", "nomp")
 DetectionName = Literal["known", "cfar"]
 DETECTIONS: tuple[str, ...] = ("known", "cfar")
-#: Default cap on the detections per frame and system (``detection="cfar"``): above the
-#: most targets one system sees in the shipped scenarios' frames.
-DEFAULT_MAX_TARGETS = 20
+#: Default cap on the detections per frame and system (``detection="cfar"``): above the most
+#: echoes a frame holds in the shipped scenarios, the vehicles beyond ``max_range_m`` that
+#: fold into the window included (they are detections too, dropped only once located):
+#: ``junction`` (170 deg field of view) has 14 in the median frame, 34 at the 99th
+#: percentile and 38 at most. A cap of 20 stopped a fifth of its joint searches early
+#: (coop Pd 0.945 there, 0.958 with a cap of 32); a frame pays only for what it detects.
+DEFAULT_MAX_TARGETS = 40
 #: Default (M_tau, M_theta) per estimator: the paper's fine grid; for nomp about 3x oversampled
 #: (L = 50, N = 10), which refines to the CRB as well as a fine grid does (README).
 DEFAULT_GRID: dict[str, tuple[int, int]] = {"fft": (256, 256), "nomp": (128, 32)}
