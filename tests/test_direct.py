@@ -347,3 +347,24 @@ def test_a_metre_of_pose_error_neither_splits_nor_loses_targets(coop, bi_gain):
     assert np.mean(est.count < 3) <= 0.02, np.mean(est.count < 3)
     hit = match_to_truth(np.where(np.isnan(est.xy_m[:, :3]), 1e3, est.xy_m[:, :3]), tx)[1]
     assert np.median(np.sqrt(hit)) < 0.05  # metres: the mono-static system places them
+
+
+@pytest.mark.parametrize("angle_deg", [88.0, -88.0])
+def test_a_target_near_endfire_is_placed_on_its_own_side(angle_deg):
+    # 88 deg from broadside, u = +-0.999: the steering vectors of u and -u are within half a
+    # main lobe (1 - |u| < 1 / N), so the array alone cannot tell the sides; the cooperator,
+    # off the array's axis, puts them 20 m of bi-static path apart. A fit that wraps u at
+    # endfire (the single-system estimator's periodicity) jumps to the mirror side and stays
+    # there (was: 84 % and 87 % of frames within 0.5 m, 0.2-0.3 other estimates a frame).
+    # 0.5 m is hundreds of CRBs at this SNR (statistic ~37 dB): any miss is a gross error;
+    # 200 frames, a 95 % floor against 97.5-100 % measured.
+    rng = np.random.default_rng(5)
+    radar = np.zeros(2)
+    targets = 25.0 * np.array([[np.cos(np.radians(angle_deg)), np.sin(np.radians(angle_deg))]])
+    coops = [(8.0, -12.0)]
+    ys, codes, tx, _ = _simulate(rng, targets, radar, coops, np.ones((2, 1)), 0.1, 200)
+    est = direct_estimate(ys, codes, bandwidth_hz=BW, radar_xy=radar, coop_xy=np.asarray(coops), detection="cfar")
+    d = np.nan_to_num(np.linalg.norm(est.xy_m - tx, axis=-1), nan=np.inf)  # (F, max_targets)
+    near = d.min(1) < 0.5
+    assert near.mean() >= 0.95
+    assert (est.count - near).mean() <= 0.1  # no mirror-side estimate beside it

@@ -396,9 +396,14 @@ class _Joint:
             st = step[:, :(geo + 2) * K].reshape(len(going), geo + 2, K)
             amp_new = amps + st[:, 0:geo:2] + 1j * st[:, 1:geo:2]
             r_new = np.maximum(rs + st[:, geo], _MIN_RANGE_M)
-            # the array response is periodic in u with period 2 (u = 1 and u = -1 are one
-            # direction at endfire): wrap, as the single-system estimator does
-            u_new = np.mod(us + st[:, geo + 1] + 1.0, 2.0) - 1.0
+            # A step past endfire is reflected back (u -> +-2 - u), not wrapped as in the single-
+            # system estimator: the array response is periodic in u, but the location is not (u = 1
+            # and u = -1 are opposite sides, where the bi-static delays differ by metres), and a
+            # wrapped estimate lands on the mirror side, a local minimum the fit does not leave.
+            # junction, 1,800 frames (170 deg field of view): errors above 1 m 60 -> 37, misses
+            # 57 -> 51, RMSE of the targets beyond |u| = 0.9 0.43-0.46 -> 0.36-0.39 m.
+            u_new = us + st[:, geo + 1]
+            u_new = np.where(u_new > 1.0, 2.0 - u_new, np.where(u_new < -1.0, -2.0 - u_new, u_new))
             th_new = ths + step[:, (geo + 2) * K:].reshape(ths.shape)
             terms_new, jac_new, cost_new = sub.point(r_new, u_new, amp_new, th_new)
             ok = (cost_new < costs) & ~done
@@ -955,6 +960,22 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
             sh0 = i_s[np.arange(len(i_s)), j[:, 0] % folds]
         stat = np.take_along_axis(stats, j, 1)[:, 0]
         ak = np.take_along_axis(gc, j[:, None], 2)[:, :, 0] / norms[act]
+        # Near endfire a location and its mirror across broadside (u -> -u) have steering
+        # vectors within half a main lobe of each other, and the grid has one column (u = 1)
+        # for both sides: the bi-static delays, metres apart, pick the side.
+        mir = np.flatnonzero(np.abs(uk) > 1.0 - 1.0 / N)
+        if mir.size:
+            st_m, g_m = _candidate_stats(cur.take(mir), [z[mir] for z in res_z], noise[mir], rk[mir, None],
+                                         -uk[mir, None], theta[act[mir]])
+            flip = mir[st_m[:, 0] > stat[mir]]
+            if flip.size:
+                uk, stat, ak = uk.copy(), stat.copy(), ak.copy()
+                sel = st_m[:, 0] > stat[mir]
+                uk[flip], stat[flip] = -uk[flip], st_m[sel, 0]
+                ak[flip] = g_m[sel, :, 0] / norms[act[flip]]
+                if warm:  # the search's shift was the other side's
+                    sh0 = sh0.copy()
+                    sh0[flip] = 0.0
         if eta is not None:
             part = np.abs(ak) ** 2 * norms[act] / noise  # each system's share of the statistic
             hit = (stat > eta[act, 0]) | np.any(part > eta[act, 1:], axis=1)
