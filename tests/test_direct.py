@@ -1,5 +1,7 @@
 """The joint position-domain cooperative estimator (harness.localize.direct) against ground truth and the CRB."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -10,6 +12,7 @@ from harness.localize.geometry import delay_bi_s, delay_mono_s, doa_rad, mono_lo
 from harness.metrics import match_to_truth
 from harness.radar.signal import observe
 from harness.radar.waveform import random_code
+from harness.scene.pose import PoseUncertainty
 
 BW = 150e6
 N, L = 10, 50
@@ -368,3 +371,23 @@ def test_a_target_near_endfire_is_placed_on_its_own_side(angle_deg):
     near = d.min(1) < 0.5
     assert near.mean() >= 0.95
     assert (est.count - near).mean() <= 0.1  # no mirror-side estimate beside it
+
+
+def test_a_real_frame_whose_bistatic_residual_owns_the_search_finds_every_target():
+    # One frame of game/kuehne (eclipse-sumo), 170 deg field of view, seed 3, t = 97.5 s, ego
+    # 7: a car 7.8 m ahead (36 / 44 dB per sample) and eight along a cross street 18-45 m
+    # away; the cooperator 4 m beside the radar, reported 0.2 m off. Its bi-static echo is
+    # left in the residual until the calibration settles, and under the first-guess weights
+    # it owned every peak of the search, none of which passed the tests: the frame stopped
+    # with 3 of its 9 targets within 0.5 m (mono and bi alone each found all 9). The search
+    # weighted as the tests are (each system by its residual noise), before a frame stops,
+    # finds them all. Tolerance: 0.5 m is twice the largest CRB of the nine (0.26 m; 0.10-0.22 m
+    # for the other eight).
+    d = np.load(Path(__file__).with_name("data") / "kuehne_frame.npz")
+    pose = PoseUncertainty(position_std_m=float(d["position_std_m"]), heading_std_rad=float(d["heading_std_rad"]),
+                           clock_std_s=float(d["clock_std_s"]))
+    est = direct_estimate([d["y_mono"][None], d["y_bi"][None]], [d["code_mono"], d["code_bi"]], bandwidth_hz=150e6,
+                          radar_xy=d["radar_xy"], coop_xy=d["coop_xy"], broadside_rad=float(d["broadside_rad"]),
+                          detection="cfar", pfa=1e-3, max_targets=40, pose=pose, search_range_m=150.0)
+    dist = np.nan_to_num(np.linalg.norm(est.xy_m[0][None] - d["targets_xy"][:, None], axis=-1), nan=np.inf)
+    assert dist.min(1).max() < 0.5, dist.min(1)

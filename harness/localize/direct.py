@@ -979,6 +979,31 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
         if eta is not None:
             part = np.abs(ak) ** 2 * norms[act] / noise  # each system's share of the statistic
             hit = (stat > eta[act, 0]) | np.any(part > eta[act, 1:], axis=1)
+            miss = np.flatnonzero(~hit)
+            if miss.size:
+                # Before a frame stops, a second look with the search weighted as the tests are (each
+                # system by its residual's noise): under the first-guess weights a system whose
+                # residual still holds much power (a strong echo the fit has not yet calibrated)
+                # owns every peak of the search, and none passes the tests while the other system's
+                # targets do. The nearest window only; noise alone gives the same peak (equal noise).
+                i_r2, i_t2 = _statistic_peaks([z[miss] for z in res_z], 1.0 / (noise[miss] * norms[act[miss]]),
+                                              [tuple(x[act[miss]] for x in m) for m in maps], grid, windows[act[miss]],
+                                              folds)
+                r2, u2 = _to_params(i_r2[:, 0], i_t2[:, 0], folds * m_tau, m_theta, dr_m)
+                r2 = np.maximum(r2, _MIN_RANGE_M)
+                st2, g2 = _candidate_stats(cur.take(miss), [z[miss] for z in res_z], noise[miss], r2[:, None],
+                                           u2[:, None], theta[act[miss]])
+                a2 = g2[:, :, 0] / norms[act[miss]]
+                part2 = np.abs(a2) ** 2 * norms[act[miss]] / noise[miss]
+                ok2 = (st2[:, 0] > eta[act[miss], 0]) | np.any(part2 > eta[act[miss], 1:], axis=1)
+                if ok2.any():
+                    j2 = miss[ok2]
+                    rk, uk, ak = rk.copy(), uk.copy(), ak.copy()
+                    rk[j2], uk[j2], ak[j2] = r2[ok2], u2[ok2], a2[ok2]
+                    if warm:
+                        sh0 = sh0.copy()
+                        sh0[j2] = 0.0
+                    hit[j2] = True
             if not hit.all():
                 last_fit(act[~hit], k)
                 keep = np.flatnonzero(hit)
