@@ -979,13 +979,15 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
         if eta is not None:
             part = np.abs(ak) ** 2 * norms[act] / noise  # each system's share of the statistic
             hit = (stat > eta[act, 0]) | np.any(part > eta[act, 1:], axis=1)
-            miss = np.flatnonzero(~hit)
+            # Before a frame stops, a second look with the search weighted as the tests are (each
+            # system by its residual's noise): under the first-guess weights a system whose
+            # residual still holds much power (a strong echo the fit has not yet calibrated) owns
+            # every peak of the search, and none passes the tests while the other system's targets
+            # do. The nearest window only, and only where the residuals weigh the systems 1.5x or
+            # more away from the search's weights (elsewhere it finds the first search's peak).
+            rel = noise * cur.weights
+            miss = np.flatnonzero(~hit & (np.ptp(np.log(rel), axis=1) > np.log(1.5)))
             if miss.size:
-                # Before a frame stops, a second look with the search weighted as the tests are (each
-                # system by its residual's noise): under the first-guess weights a system whose
-                # residual still holds much power (a strong echo the fit has not yet calibrated)
-                # owns every peak of the search, and none passes the tests while the other system's
-                # targets do. The nearest window only; noise alone gives the same peak (equal noise).
                 i_r2, i_t2 = _statistic_peaks([z[miss] for z in res_z], 1.0 / (noise[miss] * norms[act[miss]]),
                                               [tuple(x[act[miss]] for x in m) for m in maps], grid, windows[act[miss]],
                                               folds)
