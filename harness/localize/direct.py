@@ -962,17 +962,28 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
         ak = np.take_along_axis(gc, j[:, None], 2)[:, :, 0] / norms[act]
         # Near endfire a location and its mirror across broadside (u -> -u) have steering
         # vectors within half a main lobe of each other, and the grid has one column (u = 1)
-        # for both sides: the bi-static delays, metres apart, pick the side.
+        # for both sides. Each side is refined alone for a few steps and the better fit kept:
+        # the bi-static delays, metres apart, pick the side where the cooperator sees the
+        # target, the array's own phase where it does not (a statistic alone would follow the
+        # bi-static noise there).
         mir = np.flatnonzero(np.abs(uk) > 1.0 - 1.0 / N)
         if mir.size:
-            st_m, g_m = _candidate_stats(cur.take(mir), [z[mir] for z in res_z], noise[mir], rk[mir, None],
-                                         -uk[mir, None], theta[act[mir]])
-            flip = mir[st_m[:, 0] > stat[mir]]
+            single = _Joint([z[mir] for z in res_z], [_power(y[mir]) for y in res], [m.take(mir) for m in cur.models],
+                            cur.q[mir], df, cur.weights[mir], pose, cur.prior_scale[mir])
+            th_m = theta[act[mir]]
+            cost = []
+            for sign in (1.0, -1.0):
+                u_h = sign * uk[mir, None]
+                _, g0 = _candidate_stats(single, single.zs, noise[mir], rk[mir, None], u_h, th_m)
+                cost.append(single.lm(rk[mir, None], u_h, g0 / norms[act[mir]][:, :, None], th_m,
+                                      iterations=_FOLD_ITERATIONS)[-1])
+            flip = mir[cost[1] < cost[0]]
             if flip.size:
+                st_m, g_m = _candidate_stats(cur.take(flip), [z[flip] for z in res_z], noise[flip], rk[flip, None],
+                                             -uk[flip, None], theta[act[flip]])
                 uk, stat, ak = uk.copy(), stat.copy(), ak.copy()
-                sel = st_m[:, 0] > stat[mir]
-                uk[flip], stat[flip] = -uk[flip], st_m[sel, 0]
-                ak[flip] = g_m[sel, :, 0] / norms[act[flip]]
+                uk[flip], stat[flip] = -uk[flip], st_m[:, 0]
+                ak[flip] = g_m[:, :, 0] / norms[act[flip]]
                 if warm:  # the search's shift was the other side's
                     sh0 = sh0.copy()
                     sh0[flip] = 0.0
