@@ -59,8 +59,8 @@ __all__ = [
 
 #: Columns of ``batch_summary.csv``: one row per run and method.
 BATCH_COLUMNS = ("scenario", "seed", "overrides", "run_dir", "status", "error", "method", "frames",
-                 "targets", "rmse_m", "median_m", "p90_m", "p95_m", "gain_vs_mono", "gain_vs_bi", "rmse_rel_m", "median_rel_m",
-                 "p95_rel_m")
+                 "targets", "rmse_m", "median_m", "p90_m", "p95_m", "gain_vs_mono", "gain_vs_bi", "rmse_rel_m",
+                 "median_rel_m", "p95_rel_m")
 #: Files a complete run folder holds (``manifest.json`` is written last by ``run_scenario``).
 RUN_OUTPUTS = ("targets.csv", "frames.csv", "gospa.csv", "summary.csv", "timeseries.csv", "vehicles.npz", "error_over_time.png",
                "error_ccdf.png", "sumo/run.sumocfg", "manifest.json")

@@ -203,7 +203,7 @@ class ErrorAccumulator:
         self._ratio_rel: list[np.ndarray] = []  # err_rel / crb_rel per row
         self._frames = np.zeros(len(self.methods), dtype=np.int64)
         # the paired references of gain_vs_mono, gain_vs_bi: sum err_ref^2, sum err^2 over the targets both localized
-        self._refs = {name: self.methods.index(name) if name in self.methods else None for name in _GAIN_REFS}
+        self._refs = [self.methods.index(name) if name in self.methods else None for name in _GAIN_REFS]
         self._pair_ss = np.zeros((len(self.methods), len(_GAIN_REFS), 2))
 
     def add(self, *, time_s, method, err_m, frame, slot, crb_m=None, err_rel_m=None, crb_rel_m=None) -> None:
@@ -242,7 +242,7 @@ class ErrorAccumulator:
         for m in range(len(self.methods)):
             sel = method == m
             self._frames[m] += np.unique(np.asarray(frame)[sel]).size
-            for j, ref in enumerate(self._refs.values()):
+            for j, ref in enumerate(self._refs):
                 if ref is None:
                     continue
                 r = method == ref
@@ -272,7 +272,8 @@ class ErrorAccumulator:
         rel = np.concatenate(self._err_rel) if self._err_rel else np.empty(0)
         ratio_rel = np.concatenate(self._ratio_rel) if self._ratio_rel else np.empty(0)
         for m, (name, err) in enumerate(self.errors().items()):
-            gains = {f"gain_vs_{ref}": np.sqrt(ss_ref / ss) if ss > 0 and self._refs[ref] is not None else np.nan
+            # (a reference the run lacks leaves its sums at 0: NaN)
+            gains = {f"gain_vs_{ref}": np.sqrt(ss_ref / ss) if ss > 0 else np.nan
                      for ref, (ss_ref, ss) in zip(_GAIN_REFS, self._pair_ss[m])}
             rows.append({"method": name, "frames": int(self._frames[m]), "targets": int(np.isfinite(err).sum()),
                          **summary_stats(err), **gains,

@@ -831,6 +831,30 @@ def _candidate_stats(joint, res_z, noise, r, u, theta):
     return stats, g
 
 
+def _alone_costs(cur, res_z, res, idx, noise, norms, theta, r, u):
+    """Cost of each hypothesis (columns of ``r``, ``u`` (n, H)) for frames ``idx`` of ``cur``,
+    each refined alone on the residual for :data:`_FOLD_ITERATIONS` steps: list of H (n,) arrays.
+
+    ``res_z``, ``res`` the residuals (de-spread and not), ``noise`` (., S + 1), ``norms`` and
+    ``theta`` already taken at ``idx``.
+    """
+    single = _Joint([z[idx] for z in res_z], [_power(y[idx]) for y in res], [m.take(idx) for m in cur.models],
+                    cur.q[idx], cur.df, cur.weights[idx], cur.pose, cur.prior_scale[idx])
+    cost = []
+    for h in range(r.shape[1]):
+        _, g0 = _candidate_stats(single, single.zs, noise[idx], r[:, h:h + 1], u[:, h:h + 1], theta)
+        cost.append(single.lm(r[:, h:h + 1], u[:, h:h + 1], g0 / norms[:, :, None], theta,
+                              iterations=_FOLD_ITERATIONS)[-1])
+    return cost
+
+
+def _passes(stat, amp, norms, noise, eta):
+    """The CFAR tests of candidates (:func:`search_threshold`): the combined statistic ``stat``
+    (n,) over ``eta[:, 0]``, or any system's share (amplitudes ``amp`` (n, S + 1)) over its own."""
+    part = np.abs(amp) ** 2 * norms / noise
+    return (stat > eta[:, 0]) | np.any(part > eta[:, 1:], axis=1)
+
+
 def _pick_fold(gain, n_sys: int):
     """Whether a candidate in a farther fold goes to its alias in the nearest fold instead, (F,) bool.
 
@@ -933,16 +957,7 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
                 sel = lambda x: np.take_along_axis(x[far], best[far, None], 1)[:, 0]  # noqa: E731
                 pair_r = np.stack([sel(rc[:, :folds]), sel(rc[:, folds:]), rc[far, 0]], 1)
                 pair_u = np.stack([sel(uc[:, :folds])] * 2 + [uc[far, 0]], 1)
-                single = _Joint([z[far] for z in res_z], [_power(y[far]) for y in res],
-                                [m.take(far) for m in cur.models], cur.q[far], df, cur.weights[far], pose,
-                                cur.prior_scale[far])
-                cost = []
-                th_far = theta[act[far]]
-                for h in range(3):
-                    _, g0 = _candidate_stats(single, single.zs, noise[far], pair_r[:, h:h + 1], pair_u[:, h:h + 1],
-                                             th_far)
-                    cost.append(single.lm(pair_r[:, h:h + 1], pair_u[:, h:h + 1], g0 / norms[act][far][:, :, None],
-                                          th_far, iterations=_FOLD_ITERATIONS)[-1])
+                cost = _alone_costs(cur, res_z, res, far, noise, norms[act][far], theta[act[far]], pair_r, pair_u)
                 # the weighted cost of one unit of the statistic (chi2 / 2): w_0 sigma_0^2
                 unit = cur.weights[far, 0] * noise[far, 0]
                 alias[far] = _pick_fold((np.minimum(cost[1], cost[2]) - cost[0]) / unit, n_sys)
@@ -968,28 +983,18 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
         # bi-static noise there).
         mir = np.flatnonzero(np.abs(uk) > 1.0 - 1.0 / N)
         if mir.size:
-            single = _Joint([z[mir] for z in res_z], [_power(y[mir]) for y in res], [m.take(mir) for m in cur.models],
-                            cur.q[mir], df, cur.weights[mir], pose, cur.prior_scale[mir])
-            th_m = theta[act[mir]]
-            cost = []
-            for sign in (1.0, -1.0):
-                u_h = sign * uk[mir, None]
-                _, g0 = _candidate_stats(single, single.zs, noise[mir], rk[mir, None], u_h, th_m)
-                cost.append(single.lm(rk[mir, None], u_h, g0 / norms[act[mir]][:, :, None], th_m,
-                                      iterations=_FOLD_ITERATIONS)[-1])
+            cost = _alone_costs(cur, res_z, res, mir, noise, norms[act[mir]], theta[act[mir]],
+                                np.repeat(rk[mir, None], 2, 1), uk[mir, None] * np.array([1.0, -1.0]))
             flip = mir[cost[1] < cost[0]]
-            if flip.size:
+            if flip.size:  # (rk, uk, stat, ak and sh0 are this iteration's own arrays)
                 st_m, g_m = _candidate_stats(cur.take(flip), [z[flip] for z in res_z], noise[flip], rk[flip, None],
                                              -uk[flip, None], theta[act[flip]])
-                uk, stat, ak = uk.copy(), stat.copy(), ak.copy()
                 uk[flip], stat[flip] = -uk[flip], st_m[:, 0]
                 ak[flip] = g_m[:, :, 0] / norms[act[flip]]
                 if warm:  # the search's shift was the other side's
-                    sh0 = sh0.copy()
                     sh0[flip] = 0.0
         if eta is not None:
-            part = np.abs(ak) ** 2 * norms[act] / noise  # each system's share of the statistic
-            hit = (stat > eta[act, 0]) | np.any(part > eta[act, 1:], axis=1)
+            hit = _passes(stat, ak, norms[act], noise, eta[act])
             # Before a frame stops, a second look with the search weighted as the tests are (each
             # system by its residual's noise): under the first-guess weights a system whose
             # residual still holds much power (a strong echo the fit has not yet calibrated) owns
@@ -1007,16 +1012,12 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
                 st2, g2 = _candidate_stats(cur.take(miss), [z[miss] for z in res_z], noise[miss], r2[:, None],
                                            u2[:, None], theta[act[miss]])
                 a2 = g2[:, :, 0] / norms[act[miss]]
-                part2 = np.abs(a2) ** 2 * norms[act[miss]] / noise[miss]
-                ok2 = (st2[:, 0] > eta[act[miss], 0]) | np.any(part2 > eta[act[miss], 1:], axis=1)
-                if ok2.any():
-                    j2 = miss[ok2]
-                    rk, uk, ak = rk.copy(), uk.copy(), ak.copy()
-                    rk[j2], uk[j2], ak[j2] = r2[ok2], u2[ok2], a2[ok2]
-                    if warm:
-                        sh0 = sh0.copy()
-                        sh0[j2] = 0.0
-                    hit[j2] = True
+                ok2 = _passes(st2[:, 0], a2, norms[act[miss]], noise[miss], eta[act[miss]])
+                j2 = miss[ok2]
+                rk[j2], uk[j2], ak[j2] = r2[ok2], u2[ok2], a2[ok2]
+                if warm:
+                    sh0[j2] = 0.0
+                hit[j2] = True
             if not hit.all():
                 last_fit(act[~hit], k)
                 keep = np.flatnonzero(hit)
