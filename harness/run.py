@@ -104,8 +104,10 @@ def format_profile(manifest: dict) -> str:
     lines = [f"time in s (wall {wall:.1f}): " + ", ".join(parts)]
     more = []
     if "localization_workers" in prof:
+        by_system = ", ".join(f"{name} {prof[f'localization_workers_{name}']:.1f}" for name in ("mono", "bi", "coop")
+                              if f"localization_workers_{name}" in prof)
         more.append(f"localizer workers ({manifest.get('localizer_workers', '?')}) busy "
-                    f"{prof['localization_workers']:.1f} s alongside")
+                    f"{prof['localization_workers']:.1f} s alongside" + (f" ({by_system})" if by_system else ""))
     if prof.get("sumo", 0.0) > 0:
         more.append(f"wall / sumo {wall / prof['sumo']:.2f}")
     if more:
@@ -328,6 +330,7 @@ def _task_results(job: _Job, profile: _Profile):
         if isinstance(e, Future):
             e, (pid, peak_mb, seconds) = e.result()
             profile.add("localization_workers", seconds)
+            profile.add(f"localization_workers_{name}", seconds)
             if job.memory is not None:
                 job.memory.add(pid, peak_mb)
         yield name, idx, k, e

@@ -225,7 +225,8 @@ def test_run_reports_where_the_time_went_unless_quiet(tmp_path, capsys, monkeypa
 
     manifest = {"seed": 1, "counts": {"frames": 10, "frames_no_targets": 2, "frames_no_coop": 3}, "wall_s": 20.0,
                 "localizer_workers": 2, "profile_s": {"sumo": 8.0, "frames": 1.0, "radar": 0.5, "localization": 6.0,
-                                                      "localization_workers": 11.0, "bounds": 1.5, "writing": 2.0}}
+                                                      "localization_workers": 11.0, "localization_workers_mono": 2.5,
+                                                      "localization_workers_coop": 8.5, "bounds": 1.5, "writing": 2.0}}
     summary = pd.DataFrame({"method": ["mono", "bi", "coop"], "rmse_m": [0.3, 0.2, 0.1]})
     monkeypatch.setattr(harness.run, "run_scenario", lambda *a, out, **k: RunResult(out, summary, manifest))
     tiny = tmp_path / "tiny.yaml"
@@ -234,7 +235,7 @@ def test_run_reports_where_the_time_went_unless_quiet(tmp_path, capsys, monkeypa
     out = capsys.readouterr().out
     assert ("time in s (wall 20.0): sumo 8.0 (40 %), frames 1.0 (5 %), radar 0.5 (2 %), localization 6.0 (30 %), "
             "metrics (CRB) 1.5 (8 %), writing 2.0 (10 %), other 1.0 (5 %)") in out
-    assert "localizer workers (2) busy 11.0 s alongside; wall / sumo 2.50" in out
+    assert "localizer workers (2) busy 11.0 s alongside (mono 2.5, coop 8.5); wall / sumo 2.50" in out
     assert out.index("time in s") > out.index("rmse_m")
     assert main(["run", str(tiny), "--out", str(tmp_path / "b"), "--quiet"]) == 0
     out = capsys.readouterr().out

@@ -508,12 +508,14 @@ def _max_along_delay(pw, m_tau, windows, *, with_shift: bool = False):
     return out.reshape(pw.shape)
 
 
-def _statistic_peaks(zs, scales, maps, grid, windows=None, folds: int = 1, *, with_shift: bool = False):
+def _statistic_peaks(zs, scales, maps, grid, windows=None, folds: int = 1, *, rows=None, with_shift: bool = False):
     """Peak of the combined statistic T(r, u) per frame, with sub-cell offsets.
 
     ``zs`` de-spread residuals per system (F, N, L_s); ``scales`` (F, S + 1) the weight of
     each system's matched-filter power (1 / (sigma_s^2 ||h_s||^2)); ``maps`` the bi-static
-    systems' cell maps (:func:`_bi_cell_maps`); ``grid`` (M_tau, M_theta) of every system.
+    systems' cell maps (:func:`_bi_cell_maps`), of frames ``rows`` (F,) of the maps' block
+    (default the first F; read a few frames at a time, not copied whole: a block's maps are
+    tens of MB); ``grid`` (M_tau, M_theta) of every system.
     The range cells are the mono-static delay cells, ``folds`` delay windows of them (an echo
     from beyond the first window folds into it in every system, each its own way: the
     systems together can tell where it is). ``windows`` (F, S): where the pose
@@ -533,9 +535,11 @@ def _statistic_peaks(zs, scales, maps, grid, windows=None, folds: int = 1, *, wi
     out_t = np.empty((F, folds))
     out_s = np.zeros((F, folds, len(zs) - 1))  # each bi-static system's delay shift at the peak, cells
     scales = scales.astype(np.float32)
+    rows = np.arange(F) if rows is None else np.asarray(rows)
     for s0 in range(0, F, chunk):
         sl = slice(s0, min(F, s0 + chunk))
         n = sl.stop - sl.start
+        rs = rows[sl]
         total = None
         shifts = []
         for s, z in enumerate(zs):
@@ -552,7 +556,7 @@ def _statistic_peaks(zs, scales, maps, grid, windows=None, folds: int = 1, *, wi
             if s == 0:
                 total = pw[:, mono_cells]
                 continue
-            lo, hi, w = (x[sl] for x in maps[s - 1])
+            lo, hi, w = (x[rs] for x in maps[s - 1])
             flat_pw = pw.ravel()
             frame = (np.arange(n, dtype=np.int32) * np.int32(pw.shape[1]))[:, None]  # maps are per frame
             p_lo = np.take(flat_pw, lo + frame)
@@ -567,7 +571,7 @@ def _statistic_peaks(zs, scales, maps, grid, windows=None, folds: int = 1, *, wi
             d_t, d_r = _peak_offsets(np.sqrt(np.take_along_axis(total, nb, axis=1).astype(float)))
             out_r[sl, j], out_t[sl, j] = ir + d_r, it + d_t
             for s, sh in enumerate(shifts):  # at the bi-static cell below the peak's polar cell
-                lo = maps[s][0][sl][np.arange(n), flat]
+                lo = maps[s][0][rs, flat]
                 out_s[sl, j, s] = sh[np.arange(n), lo]
     if with_shift:
         return out_r, out_t, out_s
@@ -836,16 +840,18 @@ def _alone_costs(cur, res_z, res, idx, noise, norms, theta, r, u):
     each refined alone on the residual for :data:`_FOLD_ITERATIONS` steps: list of H (n,) arrays.
 
     ``res_z``, ``res`` the residuals (de-spread and not), ``noise`` (., S + 1), ``norms`` and
-    ``theta`` already taken at ``idx``.
+    ``theta`` already taken at ``idx``. The hypotheses go through one fit as H copies of the
+    frames (every step is per frame): a fit's fixed cost is paid once, not H times.
     """
-    single = _Joint([z[idx] for z in res_z], [_power(y[idx]) for y in res], [m.take(idx) for m in cur.models],
-                    cur.q[idx], cur.df, cur.weights[idx], cur.pose, cur.prior_scale[idx])
-    cost = []
-    for h in range(r.shape[1]):
-        _, g0 = _candidate_stats(single, single.zs, noise[idx], r[:, h:h + 1], u[:, h:h + 1], theta)
-        cost.append(single.lm(r[:, h:h + 1], u[:, h:h + 1], g0 / norms[:, :, None], theta,
-                              iterations=_FOLD_ITERATIONS)[-1])
-    return cost
+    n, H = r.shape
+    rep = np.tile(idx, H)  # hypothesis-major: row h n + i is frame idx[i] under hypothesis h
+    single = _Joint([z[rep] for z in res_z], [_power(y[rep]) for y in res], [m.take(rep) for m in cur.models],
+                    cur.q[rep], cur.df, cur.weights[rep], cur.pose, cur.prior_scale[rep])
+    r_h, u_h = r.T.reshape(-1, 1), u.T.reshape(-1, 1)
+    theta_h = np.tile(theta, (H, 1, 1))
+    _, g0 = _candidate_stats(single, single.zs, np.tile(noise[idx], (H, 1)), r_h, u_h, theta_h)
+    cost = single.lm(r_h, u_h, g0 / np.tile(norms, (H, 1))[:, :, None], theta_h, iterations=_FOLD_ITERATIONS)[-1]
+    return list(cost.reshape(H, n))
 
 
 def _passes(stat, amp, norms, noise, eta):
@@ -930,13 +936,12 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
 
     for k in range(K):
         res_z = [m.s.conj()[:, None, :] * y for y, m in zip(res, cur.models)]
-        sub_maps = maps if act.size == F else [tuple(x[act] for x in m) for m in maps]
         warm = k == 0 and cur.fits_offsets and windows.max(initial=0) > 0
         if warm:
-            i_r, i_t, i_s = _statistic_peaks(res_z, cur.weights / norms[act], sub_maps, grid, windows[act], folds,
-                                             with_shift=True)
+            i_r, i_t, i_s = _statistic_peaks(res_z, cur.weights / norms[act], maps, grid, windows[act], folds,
+                                             rows=act, with_shift=True)
         else:
-            i_r, i_t = _statistic_peaks(res_z, cur.weights / norms[act], sub_maps, grid, windows[act], folds)
+            i_r, i_t = _statistic_peaks(res_z, cur.weights / norms[act], maps, grid, windows[act], folds, rows=act)
         rc, uc = _to_params(i_r, i_t, folds * m_tau, m_theta, dr_m)  # (F, folds): each fold's peak
         if folds > 1:  # and each peak's alias in the nearest fold
             rc = np.concatenate([rc, np.mod(rc, dr_m * m_tau)], axis=1)
@@ -1005,8 +1010,7 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
             miss = np.flatnonzero(~hit & (np.ptp(np.log(rel), axis=1) > np.log(1.5)))
             if miss.size:
                 i_r2, i_t2 = _statistic_peaks([z[miss] for z in res_z], 1.0 / (noise[miss] * norms[act[miss]]),
-                                              [tuple(x[act[miss]] for x in m) for m in maps], grid, windows[act[miss]],
-                                              folds)
+                                              maps, grid, windows[act[miss]], folds, rows=act[miss])
                 r2, u2 = _to_params(i_r2[:, 0], i_t2[:, 0], folds * m_tau, m_theta, dr_m)
                 r2 = np.maximum(r2, _MIN_RANGE_M)
                 st2, g2 = _candidate_stats(cur.take(miss), [z[miss] for z in res_z], noise[miss], r2[:, None],
