@@ -415,6 +415,8 @@ def search_threshold(pfa, *, weights, num_antennas: int, grid: tuple[int, int] |
     ndarray, shape (F,)
     """
     w = np.atleast_2d(np.asarray(weights, dtype=float))
-    lkc = torus_lkc(num_antennas, w)
-    loss = None if grid is None else lattice_loss(w, num_antennas, grid, interpolated=interpolated)
-    return threshold(pfa, lkc=lkc, dof=2, noise_dof=noise_dof, loss=loss)
+    # a block's frames share a few codes (one per ego): each distinct spectrum is solved once
+    w_u, inverse = np.unique(w, axis=0, return_inverse=True)
+    lkc = torus_lkc(num_antennas, w_u)
+    loss = None if grid is None else lattice_loss(w_u, num_antennas, grid, interpolated=interpolated)
+    return threshold(pfa, lkc=lkc, dof=2, noise_dof=noise_dof, loss=loss)[inverse.ravel()]

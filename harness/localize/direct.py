@@ -529,10 +529,10 @@ def _statistic_peaks(zs, scales, maps, grid, windows=None, folds: int = 1, *, ro
     m_tau, m_theta = grid
     m_r = folds * m_tau
     chunk = max(1, GRID_CELLS // (m_r * m_theta))
-    # range cell j is mono-static delay cell nu = j / M: FFT bin (M - j) mod M (CONVENTIONS.md)
-    mono_cells = (np.arange(m_theta)[:, None] * m_tau + (m_tau - np.arange(m_r)) % m_tau).ravel()
-    out_r = np.empty((F, folds))
-    out_t = np.empty((F, folds))
+    # per frame and fold: the peak's cells and |T|^2 there and at its four neighbours, whose
+    # sub-cell offsets are taken for the whole block at once after the search
+    peak_t, peak_r = np.empty((F, folds), dtype=np.intp), np.empty((F, folds), dtype=np.intp)
+    vals = np.empty((F, folds, 5), dtype=np.float32)
     out_s = np.zeros((F, folds, len(zs) - 1))  # each bi-static system's delay shift at the peak, cells
     scales = scales.astype(np.float32)
     rows = np.arange(F) if rows is None else np.asarray(rows)
@@ -554,25 +554,35 @@ def _statistic_peaks(zs, scales, maps, grid, windows=None, folds: int = 1, *, ro
                 else:
                     pw = _max_along_delay(pw, m_tau, windows[sl, s - 1])
             if s == 0:
-                total = pw[:, mono_cells]
+                # range cell j is mono-static delay cell nu = j / M: FFT bin (M - j) mod M
+                # (CONVENTIONS.md), the same in every fold: the bins reversed but bin 0
+                rev = pw.reshape(n, m_theta, 1, m_tau)
+                total = np.empty((n, m_theta, folds, m_tau), dtype=np.float32)
+                total[..., 0] = rev[..., 0]
+                total[..., 1:] = rev[..., :0:-1]
+                total = total.reshape(n, -1)
                 continue
             lo, hi, w = (x[rs] for x in maps[s - 1])
             flat_pw = pw.ravel()
             frame = (np.arange(n, dtype=np.int32) * np.int32(pw.shape[1]))[:, None]  # maps are per frame
             p_lo = np.take(flat_pw, lo + frame)
             total += p_lo + w * (np.take(flat_pw, hi + frame) - p_lo)
+        # each fold's peak: the first maximum in (angle, range) order, as one argmax would find it
         by_fold = total.reshape(n, m_theta, folds, m_tau)
-        for j in range(folds):
-            it, ir = np.divmod(np.argmax(by_fold[:, :, j].reshape(n, -1), axis=1), m_tau)
-            ir = ir + j * m_tau
-            flat = it * m_r + ir
-            nb = np.stack([flat, ((it - 1) % m_theta) * m_r + ir, ((it + 1) % m_theta) * m_r + ir,
-                           it * m_r + np.maximum(ir - 1, 0), it * m_r + np.minimum(ir + 1, m_r - 1)], axis=1)
-            d_t, d_r = _peak_offsets(np.sqrt(np.take_along_axis(total, nb, axis=1).astype(float)))
-            out_r[sl, j], out_t[sl, j] = ir + d_r, it + d_t
-            for s, sh in enumerate(shifts):  # at the bi-static cell below the peak's polar cell
-                lo = maps[s][0][rs, flat]
-                out_s[sl, j, s] = sh[np.arange(n), lo]
+        in_row = np.argmax(by_fold, axis=3)  # (n, M_theta, folds)
+        it = np.argmax(np.take_along_axis(by_fold, in_row[..., None], axis=3)[..., 0], axis=1)  # (n, folds)
+        ir = np.take_along_axis(in_row, it[:, None, :], axis=1)[:, 0] + np.arange(folds) * m_tau
+        flat = it * m_r + ir
+        nb = np.stack([flat, ((it - 1) % m_theta) * m_r + ir, ((it + 1) % m_theta) * m_r + ir,
+                       it * m_r + np.maximum(ir - 1, 0), it * m_r + np.minimum(ir + 1, m_r - 1)], axis=2)
+        vals[sl] = np.take_along_axis(total, nb.reshape(n, -1), axis=1).reshape(n, folds, 5)
+        peak_t[sl], peak_r[sl] = it, ir
+        for s, sh in enumerate(shifts):  # at the bi-static cell below the peak's polar cell
+            lo = maps[s][0][rs[:, None], flat]
+            out_s[sl, :, s] = sh[np.arange(n)[:, None], lo]
+    d_t, d_r = _peak_offsets(np.sqrt(vals.reshape(-1, 5).astype(float)))
+    out_r = peak_r + d_r.reshape(F, folds)
+    out_t = peak_t + d_t.reshape(F, folds)
     if with_shift:
         return out_r, out_t, out_s
     return out_r, out_t
@@ -641,13 +651,14 @@ def search_threshold(pfa, spectra, q, df, *, num_antennas: int, grid: tuple[int,
     key = np.concatenate([q.reshape(len(q), -1)] + [np.broadcast_to(np.abs(sp) ** 2, (len(q), sp.shape[1]))
                                                      for sp in per_frame], axis=1)
     _, first, inverse = np.unique(key, axis=0, return_index=True, return_inverse=True)
+    inverse = inverse.ravel()
     lkc = search_lkc([sp if len(sp) == 1 else sp[first] for sp in per_frame], q[first], df,
-                     num_antennas=num_antennas)[inverse.ravel()]  # one window for any folds (direct_estimate)
-    w0 = np.abs(np.atleast_2d(spectra[0])) ** 2
+                     num_antennas=num_antennas)  # one window for any folds (direct_estimate)
+    w0 = np.abs(per_frame[0] if len(per_frame[0]) == 1 else per_frame[0][first]) ** 2
     loss = detect.lattice_loss(w0, num_antennas, grid, interpolated=True)
     noise_dof = sum(num_antennas * np.atleast_2d(sp).shape[1] for sp in spectra)
     out = np.empty((q.shape[0], n_tests))
-    out[:, 0] = detect.threshold(p, lkc=lkc, dof=2 * len(spectra), noise_dof=noise_dof, loss=loss)
+    out[:, 0] = detect.threshold(p, lkc=lkc, dof=2 * len(spectra), noise_dof=noise_dof, loss=loss)[inverse]
     for s, sp in enumerate(spectra):
         w = np.abs(np.atleast_2d(sp)) ** 2
         out[:, 1 + s] = detect.search_threshold(p, weights=w, num_antennas=num_antennas, grid=grid,
