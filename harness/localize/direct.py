@@ -865,13 +865,14 @@ def _candidate_stats(joint, res_z, noise, r, u, theta):
     return stats, g
 
 
-def _alone_costs(cur, res_z, res, idx, noise, norms, theta, r, u):
+def _alone_costs(cur, res_z, res, idx, noise, norms, theta, r, u, g0=None):
     """Cost of each hypothesis (columns of ``r``, ``u`` (n, H)) for frames ``idx`` of ``cur``,
     each refined alone on the residual for :data:`_FOLD_ITERATIONS` steps: list of H (n,) arrays.
 
     ``res_z``, ``res`` the residuals (de-spread and not), ``noise`` (., S + 1), ``norms`` and
-    ``theta`` already taken at ``idx``. The hypotheses go through one fit as H copies of the
-    frames (every step is per frame): a fit's fixed cost is paid once, not H times.
+    ``theta`` already taken at ``idx``; ``g0`` (n, S + 1, H) the matched filters at the
+    hypotheses, if known. The hypotheses go through one fit as H copies of the frames (every
+    step is per frame): a fit's fixed cost is paid once, not H times.
     """
     n, H = r.shape
     rep = np.tile(idx, H)  # hypothesis-major: row h n + i is frame idx[i] under hypothesis h
@@ -879,7 +880,10 @@ def _alone_costs(cur, res_z, res, idx, noise, norms, theta, r, u):
                     cur.q[rep], cur.df, cur.weights[rep], cur.pose, cur.prior_scale[rep])
     r_h, u_h = r.T.reshape(-1, 1), u.T.reshape(-1, 1)
     theta_h = np.tile(theta, (H, 1, 1))
-    _, g0 = _candidate_stats(single, single.zs, np.tile(noise[idx], (H, 1)), r_h, u_h, theta_h)
+    if g0 is None:
+        _, g0 = _candidate_stats(single, single.zs, np.tile(noise[idx], (H, 1)), r_h, u_h, theta_h)
+    else:  # (n, S + 1, H) -> hypothesis-major rows (H n, S + 1, 1)
+        g0 = np.transpose(g0, (2, 0, 1)).reshape(H * n, -1, 1)
     cost = single.lm(r_h, u_h, g0 / np.tile(norms, (H, 1))[:, :, None], theta_h, iterations=_FOLD_ITERATIONS)[-1]
     return list(cost.reshape(H, n))
 
@@ -985,14 +989,25 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
             best = np.argmax(stats[:, :folds], axis=1)
             far = np.flatnonzero(best > 0)
             alias = np.zeros(act.size, dtype=bool)
+            # the hypotheses: the far fold's peak, its alias in the nearest fold, the nearest's own
+            cols = np.stack([best, folds + best, np.zeros_like(best)], axis=1)
+            if far.size and eta is not None:
+                # A frame whose candidate fails every test under all three stops whichever the
+                # decision picks (none near endfire, where the mirror is compared next): no fits.
+                n3 = norms[act][far]
+                st3, g3 = np.take_along_axis(stats[far], cols[far], 1), np.take_along_axis(gc[far], cols[far, None], 2)
+                hope = np.any([_passes(st3[:, h], g3[:, :, h] / n3, n3, noise[far], eta[act[far]]) for h in range(3)],
+                              axis=0)
+                hope |= np.any(np.abs(np.take_along_axis(uc[far], cols[far], 1)) > 1.0 - 1.0 / N, axis=1)
+                far = far[hope]
             if far.size:
                 # A far fold against the nearest fold (its own peak and the far one's alias), each
                 # refined alone first: at their grid positions they differ by more than the
                 # margin for strong echoes.
-                sel = lambda x: np.take_along_axis(x[far], best[far, None], 1)[:, 0]  # noqa: E731
-                pair_r = np.stack([sel(rc[:, :folds]), sel(rc[:, folds:]), rc[far, 0]], 1)
-                pair_u = np.stack([sel(uc[:, :folds])] * 2 + [uc[far, 0]], 1)
-                cost = _alone_costs(cur, res_z, res, far, noise, norms[act][far], theta[act[far]], pair_r, pair_u)
+                pair_r = np.take_along_axis(rc[far], cols[far], 1)
+                pair_u = np.take_along_axis(uc[far], cols[far], 1)
+                cost = _alone_costs(cur, res_z, res, far, noise, norms[act][far], theta[act[far]], pair_r, pair_u,
+                                    np.take_along_axis(gc[far], cols[far, None], 2))
                 # the weighted cost of one unit of the statistic (chi2 / 2): w_0 sigma_0^2
                 unit = cur.weights[far, 0] * noise[far, 0]
                 alias[far] = _pick_fold((np.minimum(cost[1], cost[2]) - cost[0]) / unit, n_sys)
