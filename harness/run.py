@@ -516,18 +516,6 @@ def finish_frames(job: _Job, *, scenario: Scenario, options: LocalizerOptions, p
     return columns, (frame, meth, slot)
 
 
-def beyond_view(range_m, radar) -> np.ndarray:
-    """Which of the joint estimator's estimates (ranges (F, K), NaN beyond a frame's count) lie
-    beyond the range the user asked to see (``radar.max_range_m``): dropped from its sets.
-
-    A target at the edge is placed on either side of it, so an estimate is dropped only half a
-    mono-static range cell (``c / (4 B)``, 0.5 m at 150 MHz) beyond; the single systems drop
-    nothing (their delay windows end about there). Without it a target at 49.99 m found at
-    50.0003 m is a miss.
-    """
-    return ~(np.asarray(range_m) <= radar.max_range_m + SPEED_OF_LIGHT_M_S / (4.0 * radar.bandwidth_hz))
-
-
 def _drop_detections(arrays, drop) -> None:
     """Remove detections (in place) from a system's ``[delay, doa, amplitude, noise_var, count]``.
 
@@ -581,7 +569,8 @@ def _finish_detected(job: _Job, *, scenario: Scenario, options: LocalizerOptions
     with profile("localization"):
         for name, idx, _, e in _task_results(job, profile):
             if name == "coop":
-                far = beyond_view(e.range_m, scenario.radar)
+                # NaN beyond each frame's count; what lies beyond max_range_m is not asked for
+                far = ~(e.range_m <= scenario.radar.max_range_m)
                 if prior is not None:
                     S = e.amplitude.shape[1] - 1
                     far |= joint_ghosts(e.range_m, e.doa_rad, np.abs(e.amplitude) ** 2 / e.noise_var[..., None],

@@ -275,12 +275,3 @@ def test_cfar_outcome_rows_add_up(small_run):
     assert len(quiet) > 0 and (quiet.num_est == 0).mean() > 0.98
     s = pd.read_csv(out / "summary.csv")
     assert {"pd", "false_per_frame", "gospa_mean_m"} <= set(s.columns)
-
-
-def test_a_joint_estimate_just_beyond_max_range_is_kept_one_a_cell_beyond_is_dropped():
-    from harness.config import RadarConfig
-    from harness.run import beyond_view
-
-    radar = RadarConfig()  # 50 m, 150 MHz: half a range cell is 0.5 m
-    r = np.array([[49.99, 50.0003, 50.49, 50.51, 80.0, np.nan]])
-    assert beyond_view(r, radar).tolist() == [[False, False, False, True, True, True]]
