@@ -391,3 +391,19 @@ def test_a_real_frame_whose_bistatic_residual_owns_the_search_finds_every_target
                           detection="cfar", pfa=1e-3, max_targets=40, pose=pose, search_range_m=150.0)
     dist = np.nan_to_num(np.linalg.norm(est.xy_m[0][None] - d["targets_xy"][:, None], axis=-1), nan=np.inf)
     assert dist.min(1).max() < 0.5, dist.min(1)
+
+
+@pytest.mark.parametrize("n", [24, 80])
+def test_the_normal_equations_are_solved_as_lu_solves_them_cholesky_or_not(n):
+    from harness.localize.direct import _CHOLESKY_FROM, _solve_spd
+
+    rng = np.random.default_rng(3)
+    J = rng.standard_normal((5, 2 * n, n))
+    H = J.transpose(0, 2, 1) @ J + 1e-3 * np.eye(n)  # positive definite, condition ~1e4
+    H[-1] = -H[-1]  # negative definite: no Cholesky factor, LU must take over
+    g = rng.standard_normal((5, n))
+    x = _solve_spd(H.copy(), g)
+    ref = np.linalg.solve(H, g[..., None])[..., 0]
+    # backward-stable solves of a condition-1e4 system agree to ~1e4 eps relative
+    assert np.allclose(x, ref, rtol=1e-9, atol=1e-9 * np.abs(ref).max())
+    assert (n >= _CHOLESKY_FROM) == (n == 80)  # both paths are exercised
