@@ -106,18 +106,28 @@ def trials(scenario: Path, work: Path, count: int, *, seed: int = 14, report=pri
         sig = signal.SIGTERM if i % 4 == 3 else signal.SIGINT
         group = sig == signal.SIGINT and i % 3 != 2  # Ctrl-C at a terminal, else kill -INT / kill -TERM
         delay = float(rng.uniform(0.2, 0.7 * wall))
-        before = None if fresh else snapshot(out)  # the previous trial's run if that one completed
-        proc = start_run(scenario, target)
-        time.sleep(delay)
-        finished_first = proc.poll() is not None
-        if finished_first:  # the machine got faster than the reference run: no interrupt to count
-            _, err = proc.communicate()
-            rc, stop_s = proc.returncode, 0.0
-        else:
-            rc, stop_s, err = interrupt(proc, sig, group=group)
-        after = snapshot(target)
+        for _ in range(3):  # a run that outpaced its signal is tried again, signalled twice as early
+            # the previous trial's run if that one completed (or this trial's outpaced run)
+            before = snapshot(target) if not fresh or target.exists() else None
+            proc, at_s = start_run(scenario, target), delay
+            time.sleep(delay)
+            if proc.poll() is None:
+                rc, stop_s, err = interrupt(proc, sig, group=group)
+                # A new complete run in the folder within a second of the signal: the signal came
+                # as the finished run exited (exit 0, or killed by it once the interpreter had
+                # restored the default handlers). A run that ran on after it would take longer.
+                after = snapshot(target)
+                finished_first = (after != before and (target / "manifest.json").exists() and stop_s < 1.0)
+            else:
+                _, err = proc.communicate()
+                rc, stop_s, finished_first = proc.returncode, 0.0, True
+                after = snapshot(target)
+            if not finished_first:
+                break
+            # the machine got faster than the reference run (a shared machine's load changes)
+            delay = max(0.2, delay / 2)
         rec = {"trial": i, "signal": signal.Signals(sig).name, "to": "group" if group else "process",
-               "at_s": round(delay, 2), "exit": rc, "stop_s": round(stop_s, 2), "finished_first": finished_first,
+               "at_s": round(at_s, 2), "exit": rc, "stop_s": round(stop_s, 2), "finished_first": finished_first,
                "folder_as_before": after == before, "leftovers": leftovers(target),
                "group_gone": group_gone(proc.pid), "stderr": err.strip().splitlines() if err else []}
         records.append(rec)
@@ -137,8 +147,8 @@ def check(rec: dict) -> None:
 def test_signals_during_runs_stop_them_and_leave_the_folder_as_it_was(tmp_path):
     (tmp_path / "small.yaml").write_text(SMALL)
     recs = trials(tmp_path / "small.yaml", tmp_path, 6, report=lambda r: None)
-    # a trial the run outpaced (the reference run was timed on a busier machine) interrupted
-    # nothing: it is not a failure, but most must land
+    # a trial the run outpaced three times (the reference run was timed on a busier machine)
+    # interrupted nothing: it is not a failure, but most must land
     landed = [r for r in recs if not r["finished_first"]]
     assert len(landed) >= 4, recs
     for rec in landed:
