@@ -104,7 +104,7 @@ def format_profile(manifest: dict) -> str:
     lines = [f"time in s (wall {wall:.1f}): " + ", ".join(parts)]
     more = []
     if "localization_workers" in prof:
-        by_system = ", ".join(f"{name} {prof[f'localization_workers_{name}']:.1f}" for name in ("mono", "bi", "coop")
+        by_system = ", ".join(f"{name} {prof[f'localization_workers_{name}']:.1f}" for name in METHODS
                               if f"localization_workers_{name}" in prof)
         more.append(f"localizer workers ({manifest.get('localizer_workers', '?')}) busy "
                     f"{prof['localization_workers']:.1f} s alongside" + (f" ({by_system})" if by_system else ""))

@@ -575,10 +575,10 @@ def _statistic_peaks(zs, scales, maps, grid, windows=None, folds: int = 1, *, ro
             if s == 0:
                 # range cell j is mono-static delay cell nu = j / M: FFT bin (M - j) mod M
                 # (CONVENTIONS.md), the same in every fold: the bins reversed but bin 0
-                rev = pw.reshape(n, m_theta, 1, m_tau)
+                mono = pw.reshape(n, m_theta, 1, m_tau)
                 total = np.empty((n, m_theta, folds, m_tau), dtype=np.float32)
-                total[..., 0] = rev[..., 0]
-                total[..., 1:] = rev[..., :0:-1]
+                total[..., 0] = mono[..., 0]
+                total[..., 1:] = mono[..., :0:-1]
                 total = total.reshape(n, -1)
                 continue
             lo, hi, w = (x[rs] for x in maps[s - 1])
@@ -671,9 +671,9 @@ def search_threshold(pfa, spectra, q, df, *, num_antennas: int, grid: tuple[int,
                                                      for sp in per_frame], axis=1)
     _, first, inverse = np.unique(key, axis=0, return_index=True, return_inverse=True)
     inverse = inverse.ravel()
-    lkc = search_lkc([sp if len(sp) == 1 else sp[first] for sp in per_frame], q[first], df,
-                     num_antennas=num_antennas)  # one window for any folds (direct_estimate)
-    w0 = np.abs(per_frame[0] if len(per_frame[0]) == 1 else per_frame[0][first]) ** 2
+    distinct = [sp if len(sp) == 1 else sp[first] for sp in per_frame]
+    lkc = search_lkc(distinct, q[first], df, num_antennas=num_antennas)  # one window for any folds (direct_estimate)
+    w0 = np.abs(distinct[0]) ** 2
     loss = detect.lattice_loss(w0, num_antennas, grid, interpolated=True)
     noise_dof = sum(num_antennas * np.atleast_2d(sp).shape[1] for sp in spectra)
     out = np.empty((q.shape[0], n_tests))
@@ -991,23 +991,21 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
             alias = np.zeros(act.size, dtype=bool)
             # the hypotheses: the far fold's peak, its alias in the nearest fold, the nearest's own
             cols = np.stack([best, folds + best, np.zeros_like(best)], axis=1)
+            pair_r, pair_u = np.take_along_axis(rc[far], cols[far], 1), np.take_along_axis(uc[far], cols[far], 1)
+            pair_g, pair_n = np.take_along_axis(gc[far], cols[far, None], 2), norms[act][far]
             if far.size and eta is not None:
                 # A frame whose candidate fails every test under all three stops whichever the
                 # decision picks (none near endfire, where the mirror is compared next): no fits.
-                n3 = norms[act][far]
-                st3, g3 = np.take_along_axis(stats[far], cols[far], 1), np.take_along_axis(gc[far], cols[far, None], 2)
-                hope = np.any([_passes(st3[:, h], g3[:, :, h] / n3, n3, noise[far], eta[act[far]]) for h in range(3)],
-                              axis=0)
-                hope |= np.any(np.abs(np.take_along_axis(uc[far], cols[far], 1)) > 1.0 - 1.0 / N, axis=1)
-                far = far[hope]
+                pair_st = np.take_along_axis(stats[far], cols[far], 1)
+                hope = np.any([_passes(pair_st[:, h], pair_g[:, :, h] / pair_n, pair_n, noise[far], eta[act[far]])
+                               for h in range(3)], axis=0)
+                hope |= np.any(np.abs(pair_u) > 1.0 - 1.0 / N, axis=1)
+                far, pair_r, pair_u, pair_g, pair_n = far[hope], pair_r[hope], pair_u[hope], pair_g[hope], pair_n[hope]
             if far.size:
                 # A far fold against the nearest fold (its own peak and the far one's alias), each
                 # refined alone first: at their grid positions they differ by more than the
                 # margin for strong echoes.
-                pair_r = np.take_along_axis(rc[far], cols[far], 1)
-                pair_u = np.take_along_axis(uc[far], cols[far], 1)
-                cost = _alone_costs(cur, res_z, res, far, noise, norms[act][far], theta[act[far]], pair_r, pair_u,
-                                    np.take_along_axis(gc[far], cols[far, None], 2))
+                cost = _alone_costs(cur, res_z, res, far, noise, pair_n, theta[act[far]], pair_r, pair_u, pair_g)
                 # the weighted cost of one unit of the statistic (chi2 / 2): w_0 sigma_0^2
                 unit = cur.weights[far, 0] * noise[far, 0]
                 alias[far] = _pick_fold((np.minimum(cost[1], cost[2]) - cost[0]) / unit, n_sys)
