@@ -51,12 +51,12 @@ from dataclasses import dataclass
 from typing import Literal
 
 import numpy as np
-import scipy.fft
 
 from harness.localize import detect
 from harness.localize.detect import DEFAULT_PFA
 from harness.localize.estimate import (CFAR_BLOCK, DEFAULT_GRID, DEFAULT_MAX_TARGETS, GRID_CELLS, _Model,
-                                       _peak_offsets, _power, block_frames, detection_count, fit_group_frames)
+                                       _peak_offsets, _power, angle_dft, block_frames, detection_count,
+                                       fit_group_frames, grid_fft)
 from harness.localize.parallel import peak_rss_mb
 from harness.localize.geometry import radar_to_world, world_to_radar
 from harness.radar.signal import cis_powers, weighted_grams
@@ -555,6 +555,7 @@ def _statistic_peaks(zs, scales, maps, grid, windows=None, folds: int = 1, *, ro
     out_s = np.zeros((F, folds, len(zs) - 1))  # each bi-static system's delay shift at the peak, cells
     scales = scales.astype(np.float32)
     rows = np.arange(F) if rows is None else np.asarray(rows)
+    dft = angle_dft(zs[0].shape[1], m_theta)
     for s0 in range(0, F, chunk):
         sl = slice(s0, min(F, s0 + chunk))
         n = sl.stop - sl.start
@@ -562,8 +563,7 @@ def _statistic_peaks(zs, scales, maps, grid, windows=None, folds: int = 1, *, ro
         total = None
         shifts = []
         for s, z in enumerate(zs):
-            g = scipy.fft.fft(z[sl].astype(np.complex64), n=m_tau, axis=2)
-            g = scipy.fft.fft(g, n=m_theta, axis=1, overwrite_x=True).reshape(n, -1)
+            g = grid_fft(z[sl], m_tau, dft).reshape(n, -1)
             pw = g.real**2 + g.imag**2
             pw *= scales[sl, s, None]
             if s > 0 and windows is not None:

@@ -190,6 +190,28 @@ def _grid_spectrum(z, m_tau: int, m_theta: int, workers) -> np.ndarray:
     return scipy.fft.fft(grid, axis=1, overwrite_x=True, workers=workers)
 
 
+def angle_dft(num_antennas: int, m_theta: int) -> np.ndarray:
+    """The zero-padded DFT over the antennas as a matrix, (M_theta, N) complex64.
+
+    ``angle_dft(N, M) @ x`` is ``scipy.fft.fft(x, n=M, axis=-2)`` for x (..., N, M_tau): with
+    N antennas far fewer than M_theta angle cells, one small matrix product per frame beats
+    the FFT along the strided antenna axis (2.6x at N = 10, M = 32, 128 delay cells: 12.6
+    against 32.2 us a frame, one thread, delay FFT included).
+    """
+    k = np.arange(m_theta)[:, None] * np.arange(num_antennas)[None, :]
+    return np.exp(-2j * np.pi * (k % m_theta) / m_theta).astype(np.complex64)
+
+
+def grid_fft(z, m_tau: int, dft: np.ndarray, workers=None) -> np.ndarray:
+    """Zero-padded 2-D DFT of de-spread data ``z`` (F, N, L) in single precision, (F, M_theta, M_tau).
+
+    The delay FFT runs on the N antenna rows, the angle transform is the matrix ``dft``
+    (:func:`angle_dft`).
+    """
+    g = scipy.fft.fft(z.astype(np.complex64, copy=False), n=m_tau, axis=2, workers=workers)
+    return np.matmul(dft, g)
+
+
 def _grid_peaks(z, m_tau: int, m_theta: int, workers):
     """Peak of ``|G|`` on the zero-padded grid of each frame, with its sub-cell offsets.
 
@@ -200,13 +222,13 @@ def _grid_peaks(z, m_tau: int, m_theta: int, workers):
     """
     F = len(z)
     chunk = max(1, GRID_CELLS // (m_tau * m_theta))
+    dft = angle_dft(z.shape[1], m_theta)
     flat = np.empty(F, dtype=np.intp)
     vals = np.empty((F, 5), dtype=np.float32)
     for s in range(0, F, chunk):
         # single precision: only the peak's cell and its offset (to ~1e-6 of a cell) are used,
         # as the start of the joint fit
-        g = scipy.fft.fft(z[s : s + chunk].astype(np.complex64), n=m_tau, axis=2, workers=workers)
-        mag = np.abs(scipy.fft.fft(g, n=m_theta, axis=1, overwrite_x=True, workers=workers)).reshape(len(g), -1)
+        mag = np.abs(grid_fft(z[s : s + chunk], m_tau, dft, workers)).reshape(-1, m_tau * m_theta)
         top = np.argmax(mag, axis=1)
         flat[s : s + chunk] = top
         vals[s : s + chunk] = np.take_along_axis(mag, _neighbours(top, m_tau, m_theta), axis=1)
