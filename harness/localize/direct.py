@@ -30,12 +30,11 @@ Detection and refinement (NOMP-style, batched over frames)
 ----------------------------------------------------------
 Each detection is the peak of the combined statistic on a polar grid
 
-    T(r, u) = sum_s |G_s(nu_s(r, u), u)|^2 / (sigma_s^2 ||h_s||^2)
+    T(r, u) = sum_s |G_s(nu_s(r, u), u)|^2 / ||h_s||^2
 
-of the residuals (``G_s`` the matched filter of :mod:`harness.localize.estimate`,
-``sigma_s^2`` each residual's power per sample): each system's normalised matched-filter
-power at the delay and DOA the location implies, the generalised likelihood ratio for a
-new target with free amplitudes, and the statistic the CFAR tests threshold. The range cells are
+of the residuals (``G_s`` the matched filter of :mod:`harness.localize.estimate`): each
+system's normalised matched-filter power at the delay and DOA the location implies, the
+generalised likelihood ratio for a new target with free amplitudes. The range cells are
 the mono-static delay grid, so the mono-static term is read directly off its FFT grid; the
 bi-static terms are interpolated linearly along delay. A target unresolved in one system's
 delay is often resolved in another's, so the peak finds it. The peak is placed between
@@ -734,13 +733,12 @@ def direct_estimate(
     max_targets : int
         Cap on the detections per frame of ``"cfar"`` (>= 1).
     noise_var : array_like, shape (F, S + 1) or (S + 1,), optional
-        A first guess of each system's noise variance, which weighs the systems in the
-        joint fits during detection (e.g. the single-system estimators' residual power;
-        the search and its tests weigh each system by its residual's power). Default:
-        equal. Whatever the guess, the fit ends with each system's noise variance
-        re-estimated from its own residual and a re-fit weighted by it (the maximum-
-        likelihood weights); frames whose estimated relative noise levels differ from the
-        guess by more than 30x are detected again under the estimated ones.
+        A first guess of each system's noise variance, which weighs the systems during
+        detection (e.g. the single-system estimators' residual power). Default: equal.
+        Whatever the guess, the fit ends with each system's noise variance re-estimated
+        from its own residual and a re-fit weighted by it (the maximum-likelihood weights);
+        frames whose estimated relative noise levels differ from the guess by more than 30x
+        are detected again under the estimated ones.
     grid : (M_tau, M_theta), optional
         FFT grid of every system (the range cells are the mono-static delay cells);
         default the ``nomp`` grid.
@@ -824,9 +822,9 @@ def direct_estimate(
                 q[sl], df, K, (m_tau, m_theta), folds)
         r[sl], u[sl], amp[sl], nv_out[sl], count[sl], info[sl], vec[sl] = _block(
             *args, 1.0 / nv[sl], max_joint_iterations, max_iterations, pose, eta[sl] if cfar else None)
-        # The fits during detection weigh the systems by the first guess; where the residuals
-        # show the noise levels differ by more than 30x from it (e.g. no guess, one system 40 dB
-        # noisier: the fits follow its noise), detect again under the estimated weights.
+        # Detection weighs the systems by the first guess; where the residuals show the noise
+        # levels differ by more than 30x from it (e.g. no guess, one system 40 dB noisier:
+        # its noise swamps the combined statistic), detect again under the estimated weights.
         # Smaller differences only re-weigh the last fit (last_fit and the polish in _block).
         rel = (nv_out[sl] / nv_out[sl, :1]) / (nv[sl] / nv[sl, :1])
         redo = np.flatnonzero(np.max(np.abs(np.log(rel)), axis=1) > np.log(_REDETECT_RATIO))
@@ -978,20 +976,19 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
     for k in range(K):
         res_z = [m.s.conj()[:, None, :] * y for y, m in zip(res, cur.models)]
         warm = k == 0 and cur.fits_offsets and windows.max(initial=0) > 0
-        # each system's matched-filter power over its noise estimate (the residual with the
-        # candidate in it: homogeneous of degree 0 in the data, harness.localize.detect)
-        noise = np.stack([np.maximum(_power(x), 1e-300) for x in res], axis=1) / (n_obs - 2 * k)
-        scales = 1.0 / (noise * norms[act])
         if warm:
-            i_r, i_t, i_s = _statistic_peaks(res_z, scales, maps, grid, windows[act], folds,
+            i_r, i_t, i_s = _statistic_peaks(res_z, cur.weights / norms[act], maps, grid, windows[act], folds,
                                              rows=act, with_shift=True)
         else:
-            i_r, i_t = _statistic_peaks(res_z, scales, maps, grid, windows[act], folds, rows=act)
+            i_r, i_t = _statistic_peaks(res_z, cur.weights / norms[act], maps, grid, windows[act], folds, rows=act)
         rc, uc = _to_params(i_r, i_t, folds * m_tau, m_theta, dr_m)  # (F, folds): each fold's peak
         if folds > 1:  # and each peak's alias in the nearest fold
             rc = np.concatenate([rc, np.mod(rc, dr_m * m_tau)], axis=1)
             uc = np.concatenate([uc, uc], axis=1)
         rc = np.maximum(rc, _MIN_RANGE_M)
+        # each system's matched-filter power over its noise estimate (the residual with the
+        # candidate in it: homogeneous of degree 0 in the data, harness.localize.detect)
+        noise = np.stack([np.maximum(_power(x), 1e-300) for x in res], axis=1) / (n_obs - 2 * k)
         stats, gc = _candidate_stats(cur, res_z, noise, rc, uc, theta[act])
         if folds > 1:
             best = np.argmax(stats[:, :folds], axis=1)
@@ -1051,6 +1048,28 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
                     sh0[flip] = 0.0
         if eta is not None:
             hit = _passes(stat, ak, norms[act], noise, eta[act])
+            # Before a frame stops, a second look with the search weighted as the tests are (each
+            # system by its residual's noise): under the first-guess weights a system whose
+            # residual still holds much power (a strong echo the fit has not yet calibrated) owns
+            # every peak of the search, and none passes the tests while the other system's targets
+            # do. The nearest window only, and only where the residuals weigh the systems 1.5x or
+            # more away from the search's weights (elsewhere it finds the first search's peak).
+            rel = noise * cur.weights
+            miss = np.flatnonzero(~hit & (np.ptp(np.log(rel), axis=1) > np.log(1.5)))
+            if miss.size:
+                i_r2, i_t2 = _statistic_peaks([z[miss] for z in res_z], 1.0 / (noise[miss] * norms[act[miss]]),
+                                              maps, grid, windows[act[miss]], folds, rows=act[miss])
+                r2, u2 = _to_params(i_r2[:, 0], i_t2[:, 0], folds * m_tau, m_theta, dr_m)
+                r2 = np.maximum(r2, _MIN_RANGE_M)
+                st2, g2 = _candidate_stats(cur.take(miss), [z[miss] for z in res_z], noise[miss], r2[:, None],
+                                           u2[:, None], theta[act[miss]])
+                a2 = g2[:, :, 0] / norms[act[miss]]
+                ok2 = _passes(st2[:, 0], a2, norms[act[miss]], noise[miss], eta[act[miss]])
+                j2 = miss[ok2]
+                rk[j2], uk[j2], ak[j2] = r2[ok2], u2[ok2], a2[ok2]
+                if warm:
+                    sh0[j2] = 0.0
+                hit[j2] = True
             if not hit.all():
                 last_fit(act[~hit], k, noise[~hit])
                 keep = np.flatnonzero(hit)
