@@ -532,7 +532,7 @@ def _statistic_peaks(zs, scales, maps, grid, windows=None, folds: int = 1, *, ro
 
     ``zs`` de-spread residuals per system (F, N, L_s); ``scales`` (F, S + 1) the weight of
     each system's matched-filter power (1 / (sigma_s^2 ||h_s||^2)); ``maps`` the bi-static
-    systems' cell maps (:func:`_bi_cell_maps`), of frames ``rows`` (F,) of the maps' block
+    systems' cell maps (:func:`_bi_cell_maps`), ``rows`` (F,) each frame's row of them
     (default the first F; read a few frames at a time, not copied whole: a block's maps are
     tens of MB); ``grid`` (M_tau, M_theta) of every system.
     The range cells are the mono-static delay cells, ``folds`` delay windows of them (an echo
@@ -952,7 +952,12 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
         return (r, u, amp, np.stack([_power(y) for y in ys], axis=1) / n_obs, count, np.zeros((F, s2, s2)),
                 np.zeros((F, s2)))
     norms = np.stack([np.broadcast_to(m.norm, (F,)) for m in models], axis=1)
-    maps = _bi_cell_maps(q, df, grid, dr_m, folds)
+    # The maps depend on the transmitters' positions only: frames that share them (a fixed
+    # scene, an observation file's frames) share one map.
+    key = q.reshape(F, 2 * q.shape[1]) if q.size else np.zeros((F, 1))
+    _, first, at = np.unique(key, axis=0, return_index=True, return_inverse=True)
+    at = at.ravel()
+    maps = _bi_cell_maps(q[first], df, grid, dr_m, folds)
     windows = _offset_windows(q, df, grid, joint.pose)
     prior_used = joint.prior_scale.copy()  # the prior's scale of each frame's last fit
     act = np.arange(F)  # frames still detecting
@@ -978,9 +983,10 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
         warm = k == 0 and cur.fits_offsets and windows.max(initial=0) > 0
         if warm:
             i_r, i_t, i_s = _statistic_peaks(res_z, cur.weights / norms[act], maps, grid, windows[act], folds,
-                                             rows=act, with_shift=True)
+                                             rows=at[act], with_shift=True)
         else:
-            i_r, i_t = _statistic_peaks(res_z, cur.weights / norms[act], maps, grid, windows[act], folds, rows=act)
+            i_r, i_t = _statistic_peaks(res_z, cur.weights / norms[act], maps, grid, windows[act], folds,
+                                        rows=at[act])
         rc, uc = _to_params(i_r, i_t, folds * m_tau, m_theta, dr_m)  # (F, folds): each fold's peak
         if folds > 1:  # and each peak's alias in the nearest fold
             rc = np.concatenate([rc, np.mod(rc, dr_m * m_tau)], axis=1)
@@ -1058,7 +1064,7 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
             miss = np.flatnonzero(~hit & (np.ptp(np.log(rel), axis=1) > np.log(1.5)))
             if miss.size:
                 i_r2, i_t2 = _statistic_peaks([z[miss] for z in res_z], 1.0 / (noise[miss] * norms[act[miss]]),
-                                              maps, grid, windows[act[miss]], folds, rows=act[miss])
+                                              maps, grid, windows[act[miss]], folds, rows=at[act[miss]])
                 r2, u2 = _to_params(i_r2[:, 0], i_t2[:, 0], folds * m_tau, m_theta, dr_m)
                 r2 = np.maximum(r2, _MIN_RANGE_M)
                 st2, g2 = _candidate_stats(cur.take(miss), [z[miss] for z in res_z], noise[miss], r2[:, None],
