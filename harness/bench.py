@@ -15,7 +15,8 @@ SNR_c = 30 dB, the strongest target at ``snr_r_db``):
   method (:data:`PAPER_OPTIONS`) called frame by frame; ``two-step-frame``, the refined
   two-step localizer (``nomp``, hungarian, covariance fusion: ``cooperative: two_step``)
   frame by frame; ``two-step``, the same on all frames in one call on the pool (also at
-  ``two_step_k``).
+  ``two_step_k``), told K; with a ``cfar`` sweep (the default) also ``two-step+cfar``, the
+  same under the sweep's detection rule (the batched two-step default, like for like).
 
 A cooperative frame is one mono-static and one bi-static observation localized. Each timing
 is the median of ``repeats`` (the machine may be shared), every repeat computing the same
@@ -405,6 +406,10 @@ def run_bench(
     # table order: the K = 4 comparison rows, the sweep, the other two-step rows
     if 4 in two_step_k:
         k4.append(measure("two-step", setup4, tr4, two_step, False, frames))
+        if detection == "cfar" and cooperative != "two_step":
+            # the batched two-step localizer under the sweep's detection rule: like for like
+            # (with cfar a frame also pays for the search that finds nothing more)
+            k4.append(measure("two-step+cfar", setup4, tr4, replace(two_step, detection="cfar"), False, frames))
     for k in sorted(set(ks)):
         n = n_sweep[k]
         cap = () if n == frames else (f"{n} frames (frames (4 / K)^2, at least {frames_min} and two blocks)",)

@@ -178,10 +178,19 @@ def test_bench_cfar_sweep(tmp_path):
     out = tmp_path / "b.json"
     assert main(["bench", "--k", "2", "--frames", "8", "--frames-single", "1", "--frames-paper", "1", "--repeats", "1",
                  "--detection", "cfar", "--json", str(out), "--plot", str(tmp_path / "b.png")]) == 0
-    (sweep,) = [r for r in json.loads(out.read_text()) if r["sweep"]]
+    records = json.loads(out.read_text())
+    (sweep,) = [r for r in records if r["sweep"]]
     assert sweep["method"] == ("direct+cfar" if direct_supports_cfar() else "two-step+cfar")
     assert sweep["detection"] == "cfar" and sweep["pd"] == 1.0 and sweep["false_per_frame"] == 0.0
     assert 0 < sweep["mse_m2"] < 1e-3
+    # the batched two-step comparison rows at K = 4: told K, and under the sweep's rule
+    rows = {r["method"]: r for r in records if r["K"] == 4 and not r["sweep"]}
+    assert rows["two-step"]["detection"] == "known"
+    if direct_supports_cfar():
+        two = rows["two-step+cfar"]
+        # 8 frames of the paper's 4 targets at 20 dB: Pd >= 0.99 there (issue 12), so 0.3
+        # misses are expected of 32 and 4 or more have probability 4e-4 (Poisson)
+        assert two["detection"] == "cfar" and two["pd"] >= 0.9 and two["frames"] == 8
 
 
 def test_bench_exponent_and_frame_schedule():
