@@ -143,3 +143,22 @@ def test_cfar_fits_grouped_by_memory_change_nothing(monkeypatch):
         np.testing.assert_array_equal(getattr(grouped_d, name), getattr(single_d, name), err_msg=name)
     for name in ("delay_s", "doa_rad", "amplitude", "noise_var", "count"):
         np.testing.assert_array_equal(getattr(grouped_e, name), getattr(single_e, name), err_msg=name)
+
+
+def test_direct_frames_sharing_a_geometry_equal_frames_alone():
+    # The search's bi-static cell maps are built once per distinct cooperator position in a
+    # block (frames of one geometry share one): a block mixing two geometries, in an order
+    # that is not sorted, gives what each frame gives alone (a block of one, its own map).
+    import harness.localize.direct as D
+
+    y_mono, y_bi, codes = _batch(2, seed=25)  # 8 frames, 0 to 30 dB
+    F = y_mono.shape[0]
+    coop = np.where((np.arange(F) % 3 == 0)[:, None], np.array([SETUP.coop_xy]) + [4.0, -3.0],
+                    np.array([SETUP.coop_xy]))[:, None, :]  # (F, 1, 2): frames 0, 3, 6 elsewhere
+    kw = dict(bandwidth_hz=SETUP.waveform.bandwidth_hz, radar_xy=SETUP.radar_xy, detection="cfar", max_targets=6)
+    together = D.direct_estimate([y_mono, y_bi], list(codes), coop_xy=coop, **kw)
+    alone = [D.direct_estimate([y_mono[f : f + 1], y_bi[f : f + 1]], list(codes), coop_xy=coop[f], **kw)
+             for f in range(F)]
+    np.testing.assert_array_equal(together.count, np.concatenate([a.count for a in alone]))
+    assert together.count.min() >= 1
+    np.testing.assert_allclose(together.xy_m, np.concatenate([a.xy_m for a in alone]), rtol=0, atol=ATOL_M)
