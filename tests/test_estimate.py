@@ -234,3 +234,19 @@ def test_crowded_fit_converges_within_its_iteration_cap():
     long = estimate(tr.y_bi, tr.code_bi, max_iterations=1000, max_joint_iterations=1000, **kw)
     excess = (capped.noise_var - long.noise_var) / long.noise_var
     assert np.mean(excess < 1e-3) >= 0.9, np.sort(excess)
+
+
+@pytest.mark.parametrize("n, m", [(10, 32), (8, 8), (3, 64)])
+def test_angle_dft_is_the_zero_padded_fft_over_antennas(n, m):
+    # the search grids' angle transform (a matrix product) against scipy's FFT of the same
+    # single-precision rows; complex64 rounding of sums of n terms of magnitude ~1: 1e-5
+    import scipy.fft
+
+    from harness.localize.estimate import angle_dft, grid_fft
+
+    rng = np.random.default_rng(7)
+    z = (rng.standard_normal((5, n, 20)) + 1j * rng.standard_normal((5, n, 20))).astype(np.complex64)
+    ref = scipy.fft.fft(scipy.fft.fft(z, n=48, axis=2), n=m, axis=1)
+    got = grid_fft(z, 48, angle_dft(n, m))
+    assert got.shape == (5, m, 48) and got.dtype == np.complex64
+    np.testing.assert_allclose(got, ref, rtol=0, atol=1e-5 * np.abs(ref).max())
