@@ -646,6 +646,13 @@ def search_lkc(spectra, q, df, *, num_antennas: int, folds: int = 1, cells: tupl
     return out
 
 
+def _distinct_rows(key):
+    """Rows of ``key`` (F, D) computed once: the first frame of each distinct row and each
+    frame's distinct row, (U,) and (F,)."""
+    _, first, inverse = np.unique(key, axis=0, return_index=True, return_inverse=True)
+    return first, inverse.ravel()
+
+
 def search_threshold(pfa, spectra, q, df, *, num_antennas: int, grid: tuple[int, int]) -> np.ndarray:
     """Thresholds of :func:`direct_estimate`'s CFAR rule, per frame: (F, S + 2).
 
@@ -669,8 +676,7 @@ def search_threshold(pfa, spectra, q, df, *, num_antennas: int, grid: tuple[int,
     per_frame = [np.atleast_2d(sp) for sp in spectra]
     key = np.concatenate([q.reshape(len(q), -1)] + [np.broadcast_to(np.abs(sp) ** 2, (len(q), sp.shape[1]))
                                                      for sp in per_frame], axis=1)
-    _, first, inverse = np.unique(key, axis=0, return_index=True, return_inverse=True)
-    inverse = inverse.ravel()
+    first, inverse = _distinct_rows(key)
     distinct = [sp if len(sp) == 1 else sp[first] for sp in per_frame]
     lkc = search_lkc(distinct, q[first], df, num_antennas=num_antennas)  # one window for any folds (direct_estimate)
     w0 = np.abs(distinct[0]) ** 2
@@ -954,9 +960,7 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
     norms = np.stack([np.broadcast_to(m.norm, (F,)) for m in models], axis=1)
     # The maps depend on the transmitters' positions only: frames that share them (a fixed
     # scene, an observation file's frames) share one map.
-    key = q.reshape(F, 2 * q.shape[1]) if q.size else np.zeros((F, 1))
-    _, first, at = np.unique(key, axis=0, return_index=True, return_inverse=True)
-    at = at.ravel()
+    first, at = _distinct_rows(q.reshape(F, -1))
     maps = _bi_cell_maps(q[first], df, grid, dr_m, folds)
     windows = _offset_windows(q, df, grid, joint.pose)
     prior_used = joint.prior_scale.copy()  # the prior's scale of each frame's last fit
