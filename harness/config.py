@@ -245,6 +245,15 @@ class MetricsConfig:
 
     gospa_c_m: float = _f(2.0, "GOSPA cutoff c (alpha = 2, p = 2): a pair of estimate and target this far "
                                "apart or more is a miss and a false estimate", unit="m", gt=0)
+    truth: Literal["scene", "view"] = _f(
+        "scene", "cfar: the true targets each method is scored against (Pd, GOSPA, outcome rows); "
+                 "scene: those in the ego's view, seen by any of the frame's systems (a single "
+                 "system misses what it cannot see); view: each system's own view (bi-static: "
+                 "both legs clear), coop the scene. Known counts always score each system's view")
+    guard_m: float = _f(1.0, "cfar: every method reports estimates out to max_range_m + guard_m from "
+                             "the ego; an estimate of a vehicle beyond max_range_m (within c of one "
+                             "nearer than max_range_m + guard_m + c) is neither a hit nor false "
+                             "(one range cell at the defaults)", unit="m", ge=0)
 
 
 @dataclass(frozen=True)

@@ -8,7 +8,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
-__all__ = ["match_to_truth", "summary_stats", "relative_stats", "gospa", "Gospa", "DEFAULT_GOSPA_C_M", "SetAccumulator"]
+__all__ = ["match_to_truth", "summary_stats", "relative_stats", "gospa", "Gospa", "DEFAULT_GOSPA_C_M", "SetAccumulator",
+           "SET_COLUMNS"]
 
 _EXHAUSTIVE_MAX_K = 6
 
@@ -74,6 +75,9 @@ class Gospa:
         The estimate each true target is assigned to (a hit), -1 for a miss.
     dist_m : ndarray, shape (F, Kt)
         Distance of each hit, NaN for a miss.
+    ignored : ndarray of bool, shape (F, Ke)
+        Estimates left without a true target but within c of a "don't care" object
+        (``ignore_xy``): neither hits nor false.
     """
 
     gospa_m: np.ndarray
@@ -83,9 +87,10 @@ class Gospa:
     false: np.ndarray
     index: np.ndarray
     dist_m: np.ndarray
+    ignored: np.ndarray
 
 
-def gospa(est_xy, true_xy, *, c: float = DEFAULT_GOSPA_C_M, p: float = 2.0) -> Gospa:
+def gospa(est_xy, true_xy, *, c: float = DEFAULT_GOSPA_C_M, p: float = 2.0, ignore_xy=None) -> Gospa:
     """Generalized OSPA (Rahmathullah, Garcia-Fernandez, Svensson, FUSION 2017), alpha = 2, per frame.
 
     ``d = (min over assignments gamma of sum_{(i, j) in gamma} d_ij^p + c^p / 2 (|X| + |Y| -
@@ -102,6 +107,12 @@ def gospa(est_xy, true_xy, *, c: float = DEFAULT_GOSPA_C_M, p: float = 2.0) -> G
         Cutoff, metres (> 0).
     p : float
         Order (>= 1).
+    ignore_xy : array_like, shape (F, Ki, 2), optional
+        "Don't care" objects, metres (NaN rows absent), as in the KITTI and MOT benchmarks'
+        ignore regions: an estimate the assignment leaves without a true target and closer
+        than c to one of them is neither a hit nor false (``Gospa.ignored``); they are never
+        missed. The assignment is the one without them: dropping estimates it left unassigned
+        keeps it optimal.
 
     Returns
     -------
@@ -116,7 +127,8 @@ def gospa(est_xy, true_xy, *, c: float = DEFAULT_GOSPA_C_M, p: float = 2.0) -> G
     if not (np.isfinite(p) and p >= 1):
         raise ValueError(f"p must be >= 1, got {p}")
     F, kt = true.shape[:2]
-    if est.shape[1] == 0:  # no estimates in any frame: one empty (NaN) slot keeps the shapes
+    ke = est.shape[1]
+    if ke == 0:  # no estimates in any frame: one empty (NaN) slot keeps the shapes
         est = np.full((F, 1, 2), np.nan)
     ok_e = np.all(np.isfinite(est), axis=-1)
     ok_t = np.all(np.isfinite(true), axis=-1)
@@ -133,11 +145,24 @@ def gospa(est_xy, true_xy, *, c: float = DEFAULT_GOSPA_C_M, p: float = 2.0) -> G
     dist = np.where(hit, dist, np.nan)
     hits = hit.sum(1)
     missed = ok_t.sum(1) - hits
-    false = ok_e.sum(1) - hits
+    used = np.zeros(est.shape[:2], dtype=bool)
+    ff, kk = np.nonzero(hit)
+    used[ff, index[ff, kk]] = True
+    ignored = np.zeros(est.shape[:2], dtype=bool)
+    if ignore_xy is not None:
+        ign = np.asarray(ignore_xy, dtype=float)
+        if ign.ndim != 3 or ign.shape[0] != F or ign.shape[-1] != 2:
+            raise ValueError(f"ignore_xy must have shape ({F}, Ki, 2), got {ign.shape}")
+        if ign.shape[1]:
+            d_ign = np.sqrt(np.sum((est[:, :, None, :] - ign[:, None, :, :]) ** 2, axis=-1))  # (F, Ke, Ki)
+            with np.errstate(invalid="ignore"):
+                near = np.any(d_ign < c, axis=2)  # NaN objects compare False
+            ignored = ok_e & ~used & near
+    false = ok_e.sum(1) - hits - ignored.sum(1)
     loc = np.where(hit, dist, 0.0) ** p
     loc = loc.sum(1)
     return Gospa(gospa_m=(loc + c**p / 2 * (missed + false)) ** (1 / p), localisation=loc, hits=hits,
-                 missed=missed, false=false, index=index, dist_m=dist)
+                 missed=missed, false=false, index=index, dist_m=dist, ignored=ignored[:, :ke])
 
 
 def summary_stats(err_m) -> dict[str, float]:
@@ -319,12 +344,17 @@ class ErrorAccumulator:
         })
 
 
+#: The set statistics :class:`SetAccumulator` adds to ``summary.csv`` and ``timeseries.csv``.
+SET_COLUMNS = ("pd", "false_per_frame", "gospa_mean_m", "gospa_rel_mean_m")
+
+
 class SetAccumulator:
     """Per-method detection and set statistics of a run, from the rows of ``gospa.csv``.
 
-    Keeps per row (frame and method) the time, method and four numbers; the results are
-    ``pd`` (hits / true targets), ``false_per_frame`` and ``gospa_mean_m`` per method, over
-    the run (:meth:`join_summary`) and per time bin (:meth:`join_timeseries`).
+    Keeps per row (frame and method) the time, method and five numbers; the results are
+    ``pd`` (hits / true targets), ``false_per_frame``, ``gospa_mean_m`` and ``gospa_rel_mean_m``
+    (the GOSPA in the ego's frame, NaN with known counts) per method, over the run
+    (:meth:`join_summary`) and per time bin (:meth:`join_timeseries`).
     """
 
     def __init__(self, methods):
@@ -335,32 +365,36 @@ class SetAccumulator:
         """Add ``gospa.csv`` columns (``time_s, method, num_true, hits, false, gospa_m``...)."""
         method = np.array([self.methods.index(m) for m in rows["method"]], dtype=np.int8) if len(rows["method"]) \
             else np.empty(0, np.int8)
+        g = np.asarray(rows["gospa_m"], float)
+        g_rel = rows.get("gospa_rel_m")  # absent from the gospa.csv of runs before it existed
         self._cols.append((np.asarray(rows["time_s"], float), method, np.asarray(rows["num_true"], float),
-                           np.asarray(rows["hits"], float), np.asarray(rows["false"], float),
-                           np.asarray(rows["gospa_m"], float)))
+                           np.asarray(rows["hits"], float), np.asarray(rows["false"], float), g,
+                           np.full(g.shape, np.nan) if g_rel is None else np.asarray(g_rel, float)))
 
     def _table(self, key: np.ndarray | None):
         import pandas as pd
 
+        cols = ["key", "method", *SET_COLUMNS]
         if not self._cols:
-            return pd.DataFrame(columns=["key", "method", "pd", "false_per_frame", "gospa_mean_m"])
-        t, m, nt, hits, false, g = (np.concatenate(x) for x in zip(*self._cols))
+            return pd.DataFrame(columns=cols)
+        t, m, nt, hits, false, g, g_rel = (np.concatenate(x) for x in zip(*self._cols))
         df = pd.DataFrame({"key": np.zeros(t.size) if key is None else np.floor(t / key) * key,
-                           "method": np.asarray(self.methods)[m], "nt": nt, "hits": hits, "false": false, "g": g})
+                           "method": np.asarray(self.methods)[m], "nt": nt, "hits": hits, "false": false, "g": g,
+                           "g_rel": g_rel})
         agg = df.groupby(["key", "method"], sort=True).agg(nt=("nt", "sum"), hits=("hits", "sum"),
                                                            false=("false", "sum"), frames=("g", "size"),
-                                                           g=("g", "mean")).reset_index()
+                                                           g=("g", "mean"), g_rel=("g_rel", "mean")).reset_index()
         agg["pd"] = np.where(agg["nt"] > 0, agg["hits"] / agg["nt"].where(agg["nt"] > 0, 1), np.nan)
         agg["false_per_frame"] = agg["false"] / agg["frames"]
-        return agg.rename(columns={"g": "gospa_mean_m"})[["key", "method", "pd", "false_per_frame", "gospa_mean_m"]]
+        return agg.rename(columns={"g": "gospa_mean_m", "g_rel": "gospa_rel_mean_m"})[cols]
 
     def join_summary(self, summary):
-        """``summary`` (:meth:`ErrorAccumulator.summary`) with ``pd, false_per_frame, gospa_mean_m``."""
+        """``summary`` (:meth:`ErrorAccumulator.summary`) with :data:`SET_COLUMNS`."""
         t = self._table(None).drop(columns="key")
         return summary.merge(t, on="method", how="left")
 
     def join_timeseries(self, series, *, bin_s: float):
-        """``series`` (:meth:`ErrorAccumulator.timeseries`) with the same three per bin and method."""
+        """``series`` (:meth:`ErrorAccumulator.timeseries`) with the same per bin and method."""
         t = self._table(float(bin_s)).rename(columns={"key": "bin_start_s"})
         out = series.merge(t, on=["bin_start_s", "method"], how="outer")
         return out.sort_values(["bin_start_s", "method"], kind="stable").reset_index(drop=True)

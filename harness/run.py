@@ -361,8 +361,22 @@ def _believed_pose(batch: FrameBatch, frame, meth, believed, options):
 
 
 def coop_truth(batch: FrameBatch) -> np.ndarray:
-    """(F, K) targets the cooperative method reports: those any system of the frame sees."""
+    """(F, K) the targets in the ego's view: those any system of the frame sees (coop's truth; every
+    method's with ``metrics.truth: scene``)."""
     return batch.visible_mono | batch.all_visible_bi.any(1)
+
+
+def _beyond_range(batch: FrameBatch, range_m: float) -> np.ndarray:
+    """(F, K) the "don't care" vehicles: echoing to the radar from beyond ``max_range_m``, out to ``range_m``."""
+    with np.errstate(invalid="ignore"):
+        return batch.scene_mask & ~batch.target_mask & ~batch.occluded_mono & (batch.range_mono_m <= range_m)
+
+
+def _gated(est_xy: np.ndarray, ego_xy: np.ndarray, range_m: float) -> np.ndarray:
+    """(F, M, 2) estimates with those farther than ``range_m`` from the (believed) ego set to NaN."""
+    with np.errstate(invalid="ignore"):
+        far = ~(np.hypot(est_xy[..., 0] - ego_xy[:, None, 0], est_xy[..., 1] - ego_xy[:, None, 1]) <= range_m)
+    return np.where(far[..., None], np.nan, est_xy)
 
 
 def _groups(*keys):
@@ -530,20 +544,22 @@ def _drop_detections(arrays, drop) -> None:
 
 
 def _gospa_rows(batch: FrameBatch, parts, c_m: float) -> dict[str, np.ndarray]:
-    """``gospa.csv`` columns from ``(frame indices, method index, Gospa)`` parts, ordered by frame, method."""
+    """``gospa.csv`` columns from ``(frame indices, method index, Gospa[, relative GOSPA])`` parts, ordered by
+    frame, method (``gospa_rel_m`` NaN where a part has none)."""
     if not parts:
         return {c: np.empty(0) for c in GOSPA_COLUMNS}
     frame = np.concatenate([p[0] for p in parts])
     meth = np.concatenate([np.full(len(p[0]), p[1]) for p in parts])
     g = {k: np.concatenate([getattr(p[2], k) for p in parts]) for k in ("hits", "missed", "false", "localisation",
                                                                         "gospa_m")}
+    g["gospa_rel_m"] = np.concatenate([p[3] if len(p) > 3 else np.full(len(p[0]), np.nan) for p in parts])
     order = np.lexsort((meth, frame))
     frame, meth = frame[order], meth[order]
     g = {k: v[order] for k, v in g.items()}
     return {"time_s": batch.time_s[frame], "ego_id": batch.ego_id[frame], "method": np.asarray(METHODS)[meth],
             "num_true": g["hits"] + g["missed"], "num_est": g["hits"] + g["false"], "hits": g["hits"],
             "missed": g["missed"], "false": g["false"], "localisation_m2": g["localisation"], "gospa_m": g["gospa_m"],
-            "c_m": np.full(frame.size, float(c_m))}
+            "gospa_rel_m": g["gospa_rel_m"], "c_m": np.full(frame.size, float(c_m))}
 
 
 def _finish_detected(job: _Job, *, scenario: Scenario, options: LocalizerOptions, profile: _Profile):
@@ -566,11 +582,13 @@ def _finish_detected(job: _Job, *, scenario: Scenario, options: LocalizerOptions
     period = scenario.radar.code_length / bw
     prior = (EchoPrior.from_link_budget(scenario.link_budget) if options.fold_prior == "radar_equation" else None)
     noise_floor = 1.0 / (N * scenario.radar.code_length)  # |a|^2 / sigma^2 of an amplitude fitted to noise
+    c = scenario.metrics.gospa_c_m
+    r_gate = scenario.radar.max_range_m + scenario.metrics.guard_m
     with profile("localization"):
         for name, idx, _, e in _task_results(job, profile):
             if name == "coop":
-                # NaN beyond each frame's count; what lies beyond max_range_m is not asked for
-                far = ~(e.range_m <= scenario.radar.max_range_m)
+                # NaN beyond each frame's count; what lies beyond the gate is not asked for
+                far = ~(e.range_m <= r_gate)
                 if prior is not None:
                     S = e.amplitude.shape[1] - 1
                     far |= joint_ghosts(e.range_m, e.doa_rad, np.abs(e.amplitude) ** 2 / e.noise_var[..., None],
@@ -605,23 +623,30 @@ def _finish_detected(job: _Job, *, scenario: Scenario, options: LocalizerOptions
             code_mono=codes[:, 0], code_bi=codes[:, 1], bandwidth_hz=bw, num_antennas=N,
             association=options.association, fusion=options.fusion, pose=PoseUncertainty.from_config(scenario.pose),
         )
-        coop_est = direct_xy if options.cooperative == "direct" else loc.coop_xy
-    c = scenario.metrics.gospa_c_m
-    outputs = [("mono", np.arange(F), batch.visible_mono, loc.mono_xy),
-               ("bi", np.flatnonzero(has_coop), batch.visible_bi, loc.bi_xy),
-               ("coop", np.flatnonzero(has_coop), coop_truth(batch), coop_est)]
+        coop_est = direct_xy if options.cooperative == "direct" else _gated(loc.coop_xy, ego_rep, r_gate)
+    scene = coop_truth(batch)
+    view = scenario.metrics.truth == "view"
+    outputs = [("mono", np.arange(F), batch.visible_mono if view else scene, _gated(loc.mono_xy, ego_rep, r_gate)),
+               ("bi", np.flatnonzero(has_coop), batch.visible_bi if view else scene, _gated(loc.bi_xy, ego_rep, r_gate)),
+               ("coop", np.flatnonzero(has_coop), scene, coop_est)]
+    ignore_xy = np.where(_beyond_range(batch, r_gate + c)[..., None], batch.target_xy_m, np.nan)
     pieces, sets = [], []
     for method, idx, vis_all, est_all in outputs:
         if idx.size == 0:
             continue
         vis, est_xy = vis_all[idx], est_all[idx]
         truth = np.where(vis[..., None], batch.target_xy_m[idx], np.nan)
-        g = gospa(est_xy, truth, c=c)
-        sets.append((idx, METHODS.index(method), g))
+        g = gospa(est_xy, truth, c=c, ignore_xy=ignore_xy[idx])
+        # the same sets in the ego's frame: estimates as the ego believes it, truth in its true frame
+        bel_xy, bel_head = _believed_pose(batch, idx, np.full(idx.size, METHODS.index(method)), believed, options)
+        true_frame = (batch.ego_xy_m[idx], batch.ego_heading_rad[idx])
+        g_rel = gospa(world_to_radar(est_xy, bel_xy, bel_head), world_to_radar(truth, *true_frame), c=c,
+                      ignore_xy=world_to_radar(ignore_xy[idx], *true_frame))
+        sets.append((idx, METHODS.index(method), g, g_rel.gospa_m))
         f, k = np.nonzero(vis)
         hit = g.index[f, k] >= 0
         xy = np.where(hit[:, None], est_xy[f, np.maximum(g.index[f, k], 0)], np.nan)
-        used = np.zeros(est_xy.shape[:2], dtype=bool)
+        used = g.ignored.copy()
         ff, kk = np.nonzero(g.index >= 0)
         used[ff, g.index[ff, kk]] = True
         fe, j = np.nonzero(np.all(np.isfinite(est_xy), axis=-1) & ~used)

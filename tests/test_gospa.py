@@ -77,3 +77,25 @@ def test_inputs_checked():
         gospa(np.zeros((1, 1, 2)), np.zeros((1, 1, 2)), c=0.0)
     with pytest.raises(ValueError, match="expected"):
         gospa(np.zeros((1, 2)), np.zeros((1, 1, 2)))
+
+
+def test_dont_care_objects_absorb_only_unassigned_estimates():
+    # frame 0: truth at 0, estimates at 0.3 (hit) and 10.2 (near the don't-care vehicle at 10);
+    # frame 1: the only estimate is near both the truth and a don't-care vehicle: it is the hit;
+    # frame 2: an estimate 3 m from the don't-care vehicle (beyond c) stays false.
+    truth = np.array([[[0.0, 0.0]], [[0.0, 0.0]], [[0.0, 0.0]]])
+    est = np.array([[[0.3, 0.0], [10.2, 0.0]], [[0.5, 0.0], [np.nan, np.nan]], [[0.1, 0.0], [13.0, 0.0]]])
+    ignore = np.array([[[10.0, 0.0], [np.nan, np.nan]], [[1.0, 0.0], [np.nan, np.nan]], [[10.0, 0.0], [np.nan, np.nan]]])
+    g = gospa(est, truth, c=2.0, ignore_xy=ignore)
+    plain = gospa(est, truth, c=2.0)
+    np.testing.assert_array_equal(g.hits, [1, 1, 1])
+    np.testing.assert_array_equal(g.false, [0, 0, 1])
+    np.testing.assert_array_equal(plain.false, [1, 0, 1])
+    np.testing.assert_array_equal(g.ignored, [[False, True], [False, False], [False, False]])
+    np.testing.assert_array_equal(g.missed, [0, 0, 0])  # a don't-care vehicle is never missed
+    np.testing.assert_allclose(g.gospa_m, [0.3, 0.5, np.sqrt(0.01 + 2.0)])
+    np.testing.assert_array_equal(g.index, plain.index)  # the assignment is the one without them
+    empty = gospa(est, truth, c=2.0, ignore_xy=np.empty((3, 0, 2)))
+    np.testing.assert_array_equal(empty.false, plain.false)
+    with pytest.raises(ValueError, match="ignore_xy"):
+        gospa(est, truth, c=2.0, ignore_xy=np.zeros((2, 1, 2)))

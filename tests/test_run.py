@@ -243,13 +243,19 @@ def test_dead_worker_gives_one_line_and_exit_1(tmp_path, capsys, monkeypatch):
     assert len(err.strip().splitlines()) == 1 and "worker process died" in err and "Traceback" not in err, err
 
 
-def test_cfar_outcome_rows_add_up(small_run):
-    """With detection: cfar, targets.csv's outcome rows and gospa.csv's counts agree frame by frame."""
+@pytest.fixture(scope="module")
+def cfar_run(small_run):
     out = small_run / "cfar"
     # No echo from beyond the targets (radar.max_echo_range_m = max_range_m): a frame with no
-    # target in view is then noise alone, which the last check is about.
+    # target in view is then noise alone, which test_cfar_outcome_rows_add_up's last check is about.
     assert main(["run", str(small_run / "small.yaml"), "--out", str(out), "--quiet", "--set",
                  "localizer.detection=cfar", "--set", "radar.max_echo_range_m=50"]) == 0
+    return out
+
+
+def test_cfar_outcome_rows_add_up(cfar_run):
+    """With detection: cfar, targets.csv's outcome rows and gospa.csv's counts agree frame by frame."""
+    out = cfar_run
     t = pd.read_csv(out / "targets.csv", dtype={"ego_id": str, "target_id": str})
     g = pd.read_csv(out / "gospa.csv", dtype={"ego_id": str})
     assert set(t.outcome) <= {"hit", "miss", "false"}
@@ -275,3 +281,26 @@ def test_cfar_outcome_rows_add_up(small_run):
     assert len(quiet) > 0 and (quiet.num_est == 0).mean() > 0.98
     s = pd.read_csv(out / "summary.csv")
     assert {"pd", "false_per_frame", "gospa_mean_m"} <= set(s.columns)
+
+
+def test_every_method_is_scored_on_the_scene_and_within_the_gate(cfar_run, small_run):
+    """metrics.truth: scene gives mono, bi and coop the same true targets per frame; view gives bi its own
+    (both legs clear), never more; no estimate lies beyond max_range_m + guard_m; the relative GOSPA is filled."""
+    g = pd.read_csv(cfar_run / "gospa.csv", dtype={"ego_id": str})
+    n = g.pivot_table(index=["time_s", "ego_id"], columns="method", values="num_true").dropna()
+    assert len(n) > 0 and (n.bi == n.coop).all() and (n.mono == n.coop).all()
+    assert g.gospa_rel_m.notna().all() and (g.gospa_rel_m >= 0).all()
+    t = pd.read_csv(cfar_run / "targets.csv", dtype={"ego_id": str, "target_id": str})
+    est = t[t.outcome != "miss"]
+    # the gate is taken from the ego's reported position: 0.1 m per axis (default pose), so 1 m is > 7 sigma
+    assert (np.hypot(est.est_x_m - est.ego_x_m, est.est_y_m - est.ego_y_m) <= 50.0 + 1.0 + 1.0).all()
+    view = small_run / "cfar_view"
+    assert main(["run", str(small_run / "small.yaml"), "--out", str(view), "--quiet", "--set",
+                 "localizer.detection=cfar", "--set", "radar.max_echo_range_m=50", "--set", "metrics.truth=view"]) == 0
+    v = pd.read_csv(view / "gospa.csv", dtype={"ego_id": str})
+    nv = v.pivot_table(index=["time_s", "ego_id"], columns="method", values="num_true").dropna()
+    assert (nv.bi <= nv.coop).all() and (nv.bi < nv.coop).any()  # this scene has blocked cooperator legs
+    assert (nv.coop == n.coop.reindex(nv.index)).all()
+    # the same estimates, scored on fewer targets: bi's misses can only fall
+    assert v[v.method == "bi"].missed.sum() <= g[g.method == "bi"].missed.sum()
+

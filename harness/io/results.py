@@ -35,7 +35,7 @@ TARGET_COLUMNS = (
 #: One row per (frame, ego, method): the GOSPA (alpha = 2, p = 2) of the method's estimates
 #: against the targets it should see, and its parts (counts, the hits' summed squared error).
 GOSPA_COLUMNS = ("time_s", "ego_id", "method", "num_true", "num_est", "hits", "missed", "false", "localisation_m2",
-                 "gospa_m", "c_m")
+                 "gospa_m", "gospa_rel_m", "c_m")
 #: The bound each method's ``err_m`` is compared with (``median_err_over_crb``): the absolute
 #: (world-frame) location CRB with the pose uncertainty.
 CRB_COLUMN = {"mono": "crb_mono_m", "bi": "crb_bi_m", "coop": "crb_coop_m"}
