@@ -33,10 +33,11 @@ METRICS = {
     "p95_m": "95th percentile error [m]",
     "gain_vs_mono": "gain over mono-static (RMSE ratio)",
     "gospa_mean_m": "mean GOSPA [m]",
+    "gospa_rel_mean_m": "mean GOSPA in the ego's frame [m]",
     "pd": "detection probability",
     "false_per_frame": "false targets per frame",
 }
-_LOG_METRICS = {"rmse_m", "median_m", "p95_m", "gospa_mean_m"}
+_LOG_METRICS = {"rmse_m", "median_m", "p95_m", "gospa_mean_m", "gospa_rel_mean_m"}
 
 
 def flatten(d: dict, prefix: str = "") -> dict:
