@@ -407,3 +407,24 @@ def test_the_normal_equations_are_solved_as_lu_solves_them_cholesky_or_not(n):
     # backward-stable solves of a condition-1e4 system agree to ~1e4 eps relative
     assert np.allclose(x, ref, rtol=1e-9, atol=1e-9 * np.abs(ref).max())
     assert (n >= _CHOLESKY_FROM) == (n == 80)  # both paths are exercised
+
+
+def test_systems_decades_apart_in_scale_are_found_as_at_unit_scale():
+    # The search squares its grids in single precision: a system recorded at 1e-15 and one at
+    # 1e15 (within the observation files' 1e-30 .. 1e30) must neither overflow nor vanish. The
+    # detection statistic is homogeneous of degree 0 in each system's data, so the targets are
+    # the same four, at the same locations (the fits start from a single-precision grid).
+    from harness.paper import PaperSetup, paper_codes, simulate_trials
+
+    setup = PaperSetup()
+    F = 40
+    tr = simulate_trials(setup, 20.0, F, np.random.default_rng(21), paper_codes(0))
+    kw = dict(bandwidth_hz=BW, radar_xy=setup.radar_xy, coop_xy=np.array([setup.coop_xy]), detection="cfar",
+              max_targets=8)
+    cs = [tr.code_mono, tr.code_bi]
+    with np.errstate(over="raise", invalid="raise"):
+        unit = direct_estimate([tr.y_mono, tr.y_bi], cs, **kw)
+        far = direct_estimate([1e-15 * tr.y_mono, 1e15 * tr.y_bi], cs, **kw)
+    np.testing.assert_array_equal(far.count, unit.count)
+    assert (unit.count == 4).mean() > 0.95
+    np.testing.assert_allclose(far.xy_m, unit.xy_m, rtol=0, atol=1e-3)

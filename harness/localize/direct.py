@@ -553,7 +553,14 @@ def _statistic_peaks(zs, scales, maps, grid, windows=None, folds: int = 1, *, ro
     peak_t, peak_r = np.empty((F, folds), dtype=np.intp), np.empty((F, folds), dtype=np.intp)
     vals = np.empty((F, folds, 5), dtype=np.float32)
     out_s = np.zeros((F, folds, len(zs) - 1))  # each bi-static system's delay shift at the peak, cells
-    scales = scales.astype(np.float32)
+    # The grids are squared in single precision: each system's data enter at unit peak
+    # magnitude, its scale carrying the rest, and only the scales' ratios place a peak, so they
+    # are taken relative to each frame's largest (data and noise levels decades apart stay
+    # inside single precision).
+    peak = np.stack([np.max(np.abs(z), axis=(1, 2)) for z in zs], axis=1)
+    peak = np.where(peak > 0, peak, 1.0)
+    scales = scales * peak**2
+    scales = (scales / np.max(scales, axis=1, keepdims=True)).astype(np.float32)
     rows = np.arange(F) if rows is None else np.asarray(rows)
     dft = angle_dft(zs[0].shape[1], m_theta)
     for s0 in range(0, F, chunk):
@@ -563,7 +570,7 @@ def _statistic_peaks(zs, scales, maps, grid, windows=None, folds: int = 1, *, ro
         total = None
         shifts = []
         for s, z in enumerate(zs):
-            g = grid_fft(z[sl], m_tau, dft).reshape(n, -1)
+            g = grid_fft(z[sl] / peak[sl, s, None, None], m_tau, dft).reshape(n, -1)
             pw = g.real**2 + g.imag**2
             pw *= scales[sl, s, None]
             if s > 0 and windows is not None:
@@ -802,6 +809,15 @@ def direct_estimate(
     nv = np.ones((F, n_sys)) if noise_var is None else np.broadcast_to(np.asarray(noise_var, float), (F, n_sys))
     if not np.all(np.isfinite(nv) & (nv > 0)):
         raise ValueError(f"noise_var must be finite and positive, got {noise_var}")
+    # Each frame's systems at unit RMS, the guess in the same units: the fit's damping floor is
+    # relative to its largest curvature, which mixes amplitudes (whose curvature does not scale
+    # with the data) and locations (whose does), and the search runs in single precision; the
+    # estimate is not to depend on the data's scale (a system recorded at 1e-15 froze its
+    # locations and detected up to the cap).
+    rms = np.stack([np.sqrt(_power(y) / (y.shape[1] * y.shape[2])) for y in ys], axis=1)
+    rms = np.where(rms > 0, rms, 1.0)
+    ys = [y / rms[:, s, None, None] for s, y in enumerate(ys)]
+    nv = nv / rms**2
     df = np.array([bandwidth_hz / y.shape[2] for y in ys])
     q = world_to_radar(coop, radar_xy, broadside) if n_sys > 1 else np.zeros((F, 0, 2))
     r_unamb = SPEED_OF_LIGHT_M_S / (2.0 * df[0])
@@ -840,6 +856,8 @@ def direct_estimate(
             fr = np.arange(F)[sl][redo]
             r[fr], u[fr], amp[fr], nv_out[fr], count[fr], info[fr], vec[fr] = _block(
                 *sub, 1.0 / nv_out[fr], max_joint_iterations, max_iterations, pose, eta[fr] if cfar else None)
+    amp *= rms[:, :, None]
+    nv_out *= rms**2
     order = np.argsort(-np.sqrt((np.abs(amp) ** 2 / nv_out[:, :, None]).sum(1)), axis=1, kind="stable")
     r = np.take_along_axis(r, order, axis=1)
     u = np.take_along_axis(u, order, axis=1)
