@@ -192,7 +192,7 @@ def _cmd_localize(args: argparse.Namespace) -> int:
     try:
         options = LocalizerOptions(
             estimator=args.estimator, grid=None if args.grid is None else tuple(args.grid),
-            association=args.association, fusion=args.fusion, pfa=args.pfa,
+            association=args.association, fusion=args.fusion, pfa=args.pfa, cooperative=args.cooperative,
         )
     except ValueError as exc:
         raise UserError(str(exc)) from None
@@ -319,6 +319,9 @@ def build_parser() -> argparse.ArgumentParser:
                         "num_targets, else cfar)")
     p.add_argument("--pfa", type=float, default=1e-3,
                    help="cfar: probability that a noise-only frame gives a detection, per system (default 1e-3)")
+    p.add_argument("--cooperative", choices=COOPERATIVE_METHODS, default="direct",
+                   help="coop rows: direct, the joint position-domain fit of both systems (default, as in harness "
+                        "run); two_step, the association and fusion of the single systems' estimates")
     p.set_defaults(func=_cmd_localize)
 
     p = sub.add_parser("bench", help="frames/s and MSE of the default cooperative localizer against the number of "

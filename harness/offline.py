@@ -20,6 +20,21 @@ COLUMNS = ("file", "frame", "system", "rank", "x_m", "y_m", "delay_s", "doa_rad"
 MAX_TARGETS = 64
 
 
+def _direct(obs, idx, sel, options: LocalizerOptions, k: int | None):
+    """The joint estimate of frames ``idx`` (:func:`harness.localize.direct.direct_estimate`): (n, K, 2), counts (n,)."""
+    from harness.localize.direct import direct_estimate
+
+    coop = np.asarray(sel(obs.coop_xy, 2), dtype=float)
+    est = direct_estimate(
+        [obs.y_mono[idx], obs.y_bi[idx]], [sel(obs.code_mono, 2), sel(obs.code_bi, 2)], bandwidth_hz=obs.bandwidth_hz,
+        radar_xy=sel(obs.radar_xy, 2), coop_xy=coop[..., None, :], broadside_rad=sel(obs.broadside_rad, 1),
+        num_targets=k, detection="known" if k is not None else "cfar", pfa=options.pfa,
+        max_targets=options.max_targets, grid=options.grid,
+    )
+    counts = est.count if est.count is not None else np.full(len(idx), k)
+    return est.xy_m, counts
+
+
 def localize_files(files, *, options: LocalizerOptions = LocalizerOptions(), out: Path | None = None,
                    max_targets: int | None = MAX_TARGETS, detection: str | None = None) -> pd.DataFrame:
     """Localize each file; one CSV row per estimate (``system`` mono, bi or coop) and frame.
@@ -33,7 +48,9 @@ def localize_files(files, *, options: LocalizerOptions = LocalizerOptions(), out
     (its ``num_targets`` at most `max_targets`, None for no limit; the grid at least each
     file's (L, N)), so a bad file leaves no partial CSV behind. ``rank`` counts from 1 in
     each system's order (strongest first; coop rows follow the mono-static order they were
-    fused in). Coop rows carry the fused location and empty delay/DOA/amplitude.
+    fused in). Coop rows carry the location and empty delay/DOA/amplitude: the joint fit of
+    both systems with ``options.cooperative == "direct"`` (the default; strongest first), the
+    two-step fusion with ``"two_step"``.
 
     Raises
     ------
@@ -77,8 +94,11 @@ def localize_files(files, *, options: LocalizerOptions = LocalizerOptions(), out
                 num_bi=int(k) if mode == "known" else None, options=opts,
             )
             counts = {"mono": loc.mono.counts, "bi": loc.bi.counts, "coop": loc.coop_count}
+            coop_xy = loc.coop_xy
+            if opts.cooperative == "direct":
+                coop_xy, counts["coop"] = _direct(obs, idx, sel, opts, int(k) if mode == "known" else None)
             for system, xy, est in (("mono", loc.mono_xy, loc.mono), ("bi", loc.bi_xy, loc.bi),
-                                    ("coop", loc.coop_xy, None)):
+                                    ("coop", coop_xy, None)):
                 f, r = np.nonzero(np.arange(xy.shape[1])[None, :] < counts[system][:, None])
                 rows.append(pd.DataFrame({
                     "file": name, "frame": idx[f], "system": system, "rank": r + 1, "x_m": xy[f, r, 0],

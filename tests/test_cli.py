@@ -35,6 +35,27 @@ def test_localize_writes_rows(obs_file, tmp_path):
     assert np.all(d < 0.1), d
 
 
+def test_localize_coop_rows_are_the_chosen_cooperative_method(obs_file, tmp_path):
+    # the default is the joint fit of harness run (direct); two_step is the fusion of the single
+    # systems' estimates: both place every target within 10 cm at 30 dB, not at the same points
+    truth = PaperSetup().targets
+    coop = {}
+    for method in ("direct", "two_step"):
+        out = tmp_path / f"{method}.csv"
+        argv = ["localize", str(obs_file), "--out", str(out)] + ([] if method == "direct" else ["--cooperative", method])
+        assert main(argv) == 0
+        t = pd.read_csv(out)
+        coop[method] = t[t.system == "coop"][["x_m", "y_m"]].to_numpy()
+        assert len(coop[method]) == 4
+        assert np.all(np.linalg.norm(coop[method][:, None] - truth[None], axis=-1).min(0) < 0.1)
+    d = np.linalg.norm(coop["direct"][:, None] - coop["two_step"][None], axis=-1).min(1)
+    assert np.all(d > 0) and np.all(d < 0.05)
+    for mode in (["--detection", "cfar"], []):
+        assert main(["localize", str(obs_file), "--out", str(tmp_path / "c.csv"), *mode]) == 0
+        t = pd.read_csv(tmp_path / "c.csv")
+        assert (t.system == "coop").sum() == 4  # (30 dB: cfar finds the four, and nothing else here)
+
+
 def test_localize_paper_method_option(obs_file, capsys):
     assert main(["localize", str(obs_file), "--estimator", "fft", "--grid", "256", "256",
                  "--association", "exhaustive", "--fusion", "amplitude"]) == 0
