@@ -553,13 +553,8 @@ def _statistic_peaks(zs, scales, maps, grid, windows=None, folds: int = 1, *, ro
     peak_t, peak_r = np.empty((F, folds), dtype=np.intp), np.empty((F, folds), dtype=np.intp)
     vals = np.empty((F, folds, 5), dtype=np.float32)
     out_s = np.zeros((F, folds, len(zs) - 1))  # each bi-static system's delay shift at the peak, cells
-    # The grids are squared in single precision: each system's data enter at unit peak
-    # magnitude, its scale carrying the rest, and only the scales' ratios place a peak, so they
-    # are taken relative to each frame's largest (data and noise levels decades apart stay
-    # inside single precision).
-    peak = np.stack([np.max(np.abs(z), axis=(1, 2)) for z in zs], axis=1)
-    peak = np.where(peak > 0, peak, 1.0)
-    scales = scales * peak**2
+    # Only the scales' ratios place a peak: relative to each frame's largest, so that weights
+    # decades apart stay inside single precision (the data are at unit RMS, direct_estimate).
     scales = (scales / np.max(scales, axis=1, keepdims=True)).astype(np.float32)
     rows = np.arange(F) if rows is None else np.asarray(rows)
     dft = angle_dft(zs[0].shape[1], m_theta)
@@ -570,7 +565,7 @@ def _statistic_peaks(zs, scales, maps, grid, windows=None, folds: int = 1, *, ro
         total = None
         shifts = []
         for s, z in enumerate(zs):
-            g = grid_fft(z[sl] / peak[sl, s, None, None], m_tau, dft).reshape(n, -1)
+            g = grid_fft(z[sl], m_tau, dft).reshape(n, -1)
             pw = g.real**2 + g.imag**2
             pw *= scales[sl, s, None]
             if s > 0 and windows is not None:
