@@ -78,6 +78,8 @@ class Gospa:
     ignored : ndarray of bool, shape (F, Ke)
         Estimates left without a true target but within c of a "don't care" object
         (``ignore_xy``): neither hits nor false.
+    false_est : ndarray of bool, shape (F, Ke)
+        The estimates counted in ``false``.
     """
 
     gospa_m: np.ndarray
@@ -88,6 +90,7 @@ class Gospa:
     index: np.ndarray
     dist_m: np.ndarray
     ignored: np.ndarray
+    false_est: np.ndarray
 
 
 def gospa(est_xy, true_xy, *, c: float = DEFAULT_GOSPA_C_M, p: float = 2.0, ignore_xy=None) -> Gospa:
@@ -158,11 +161,13 @@ def gospa(est_xy, true_xy, *, c: float = DEFAULT_GOSPA_C_M, p: float = 2.0, igno
             with np.errstate(invalid="ignore"):
                 near = np.any(d_ign < c, axis=2)  # NaN objects compare False
             ignored = ok_e & ~used & near
-    false = ok_e.sum(1) - hits - ignored.sum(1)
+    false_est = ok_e & ~used & ~ignored
+    false = false_est.sum(1)
     loc = np.where(hit, dist, 0.0) ** p
     loc = loc.sum(1)
     return Gospa(gospa_m=(loc + c**p / 2 * (missed + false)) ** (1 / p), localisation=loc, hits=hits,
-                 missed=missed, false=false, index=index, dist_m=dist, ignored=ignored[:, :ke])
+                 missed=missed, false=false, index=index, dist_m=dist, ignored=ignored[:, :ke],
+                 false_est=false_est[:, :ke])
 
 
 def summary_stats(err_m) -> dict[str, float]:

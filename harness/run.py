@@ -646,10 +646,7 @@ def _finish_detected(job: _Job, *, scenario: Scenario, options: LocalizerOptions
         f, k = np.nonzero(vis)
         hit = g.index[f, k] >= 0
         xy = np.where(hit[:, None], est_xy[f, np.maximum(g.index[f, k], 0)], np.nan)
-        used = g.ignored.copy()
-        ff, kk = np.nonzero(g.index >= 0)
-        used[ff, g.index[ff, kk]] = True
-        fe, j = np.nonzero(np.all(np.isfinite(est_xy), axis=-1) & ~used)
+        fe, j = np.nonzero(g.false_est)
         m = METHODS.index(method)
         pieces.append((idx[f], np.full(f.size, m), k, xy, g.dist_m[f, k], np.where(hit, "hit", "miss")))
         pieces.append((idx[fe], np.full(fe.size, m), K + j, est_xy[fe, j], np.full(fe.size, np.nan),

@@ -47,6 +47,7 @@ def test_random_sets_match_the_definition(p):
         g = gospa(Y, X, c=c, p=p)
         np.testing.assert_allclose(g.gospa_m[0], _gospa_by_definition(x, y, c, p), rtol=1e-9, atol=1e-12)
         assert g.hits[0] + g.missed[0] == kt and g.hits[0] + g.false[0] == ke
+        assert g.false_est.sum() == g.false[0] and not np.any(g.false_est[0, ke:])
         np.testing.assert_allclose(g.gospa_m[0] ** p, g.localisation[0] + c**p / 2 * (g.missed[0] + g.false[0]))
 
 
@@ -92,6 +93,7 @@ def test_dont_care_objects_absorb_only_unassigned_estimates():
     np.testing.assert_array_equal(g.false, [0, 0, 1])
     np.testing.assert_array_equal(plain.false, [1, 0, 1])
     np.testing.assert_array_equal(g.ignored, [[False, True], [False, False], [False, False]])
+    np.testing.assert_array_equal(g.false_est, [[False, False], [False, False], [False, True]])
     np.testing.assert_array_equal(g.missed, [0, 0, 0])  # a don't-care vehicle is never missed
     np.testing.assert_allclose(g.gospa_m, [0.3, 0.5, np.sqrt(0.01 + 2.0)])
     np.testing.assert_array_equal(g.index, plain.index)  # the assignment is the one without them
