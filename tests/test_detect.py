@@ -134,3 +134,16 @@ def test_pd_of_an_on_grid_target_follows_theory(snr_db):
     lo, hi = binomial_interval(pd_theory, trials)
     assert 0.1 < pd_theory < 0.95  # a point on the slope of the curve
     assert lo <= int(np.sum(est.count > 0)) <= hi, (int(np.sum(est.count > 0)), lo, hi, pd_theory)
+
+
+def test_threshold_takes_one_pfa_per_frame():
+    # search_threshold (direct) solves each frame's level at once: an array of pfa must give
+    # what each scalar gives alone
+    lkc = np.array([[0.0, 0.0, 1500.0], [0.0, 0.0, 2500.0], [0.0, 0.0, 900.0]])
+    pfa = np.array([1e-2, 3e-3, 1e-3])
+    eta = D.threshold(pfa, lkc=lkc, dof=4, noise_dof=1000)
+    alone = [D.threshold(p, lkc=l, dof=4, noise_dof=1000) for p, l in zip(pfa, lkc)]
+    np.testing.assert_allclose(eta, np.ravel(alone), rtol=1e-10)
+    np.testing.assert_allclose(D.exceedance(eta, lkc=lkc, dof=4, noise_dof=1000), pfa, rtol=1e-8)
+    with pytest.raises(ValueError, match="pfa"):
+        D.threshold(np.array([1e-3, 0.5]), lkc=lkc[:2], dof=4)

@@ -242,12 +242,12 @@ def test_pose_aware_fit_reaches_the_hybrid_bound():
 
 @pytest.mark.parametrize("noise_scale", [1.0, 10.0])
 def test_cfar_noise_only_frames_rarely_detect(noise_scale):
-    # The stopping rule's threshold (search_threshold: EC heuristic of the sum of the systems'
-    # chi-square fields under their average metric) is conservative for S >= 1: measured
-    # 94 of 20,000 frames at pfa 1e-2 (0.47x, S = 1, one window; README). Asserted: at most
-    # the 97.5 % binomial point of pfa, and more than pfa / 5 (a threshold far too high
-    # would cost detection probability), on 3,000 frames. The statistic is homogeneous of
-    # degree 0 in the data: scaling the noise changes no count.
+    # The stopping rule (search_threshold: S + 2 tests at the refined candidate, EC thresholds
+    # over the position search, their overlap taken out of the union) was measured at
+    # 0.81-0.9x pfa on 2 x 20,000 frames at pfa 1e-2 (S = 1); before the candidates were refined
+    # and the overlap counted it was 0.44-0.59x. Asserted: inside the 95 % binomial interval
+    # of pfa on 3,000 frames (fixed seed); a threshold 2x too high falls below it. The
+    # statistic is homogeneous of degree 0 in the data: scaling the noise changes no count.
     from scipy.stats import binom
 
     rng = np.random.default_rng(11)
@@ -257,7 +257,7 @@ def test_cfar_noise_only_frames_rarely_detect(noise_scale):
     est = direct_estimate(ys, list(codes), bandwidth_hz=BW, radar_xy=np.zeros(2), coop_xy=np.array([[25.0, 30.0]]),
                           detection="cfar", pfa=pfa, max_targets=4)
     n = int((est.count > 0).sum())
-    assert pfa * F / 5 < n <= binom.ppf(0.975, F, pfa), n
+    assert binom.ppf(0.025, F, pfa) <= n <= binom.ppf(0.975, F, pfa), n
     assert np.all(np.isnan(est.xy_m[est.count == 0]))
 
 

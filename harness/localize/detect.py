@@ -258,7 +258,8 @@ def exceedance(eta, *, lkc, dof: int = 2, noise_dof=None, loss=None) -> np.ndarr
 
 
 def threshold(pfa, *, lkc, dof: int = 2, noise_dof=None, loss=None) -> np.ndarray:
-    """``eta`` with :func:`exceedance` ``(eta) = pfa``, per frame (arguments as there).
+    """``eta`` with :func:`exceedance` ``(eta) = pfa``, per frame (arguments as there; ``pfa``
+    a float or one per frame).
 
     Newton steps on ``log P`` (nearly linear in the threshold), kept inside a bracket.
 
@@ -267,15 +268,15 @@ def threshold(pfa, *, lkc, dof: int = 2, noise_dof=None, loss=None) -> np.ndarra
     ValueError
         ``pfa`` outside (0, 0.1] (the EC approximation is for small probabilities).
     """
-    pfa = float(pfa)
-    if not 0 < pfa <= 0.1:
-        raise ValueError(f"pfa must be in (0, 0.1], got {pfa}")
+    pfa = np.asarray(pfa, dtype=float)
+    if not np.all((pfa > 0) & (pfa <= 0.1)):
+        raise ValueError(f"pfa must be in (0, 0.1], got {pfa if pfa.ndim == 0 else pfa[(pfa <= 0) | (pfa > 0.1)]}")
     if int(dof) != dof or dof < 1:
         raise ValueError(f"dof must be a positive integer, got {dof}")
     lkc = _check_lkc(lkc)
-    shape = _shape(lkc, noise_dof, loss)
+    shape = np.broadcast_shapes(_shape(lkc, noise_dof, loss), pfa.shape)
     x, wn = _nodes(noise_dof, dof, loss, shape)
-    target = math.log(pfa)
+    target = np.log(np.broadcast_to(pfa, shape))
     # s is eta (known noise) or eta / (n - eta); P falls like exp(-s x). Start where the
     # leading term L_2 (2 T) exp(-T) / (2 pi) of one unmixed field equals pfa.
     total = np.broadcast_to(np.maximum(lkc.sum(-1), 1e-300), shape)

@@ -609,22 +609,29 @@ def _statistic_peaks(zs, scales, maps, grid, windows=None, folds: int = 1, *, ro
     return out_r, out_t
 
 
-def search_lkc(spectra, q, df, *, num_antennas: int, folds: int = 1, cells: tuple[int, int] = (64, 32)) -> np.ndarray:
+def search_lkc(spectra, q, df, *, num_antennas: int, folds: int = 1, cells: tuple[int, int] = (64, 32),
+               per_system: bool = False) -> np.ndarray:
     """Lipschitz-Killing curvatures of the combined statistic's search, per frame, (F, 3).
 
     The search runs over r in ``folds`` mono-static delay windows and u = sin(theta) in [-1, 1). Each
     system's normalised matched filter is a unit-variance field whose gradient covariance in
     (nu_s, u) is ``diag((2 pi sigma_l)^2, (pi sigma_p)^2)`` (:func:`detect.torus_lkc`); in
-    (r, u) it is that carried by ``J_s = d(nu_s, u) / d(r, u)``. The combined statistic is a
-    chi-square field of 2 (S + 1) degrees of freedom whose components have different metrics;
-    its EC densities are taken for the average metric (an approximation, checked against
-    noise-only searches in tests/test_direct.py). ``L_2 = integral of sqrt(det Lambda)`` by
-    the midpoint rule on ``cells`` (r, u) points; the mono-static window is periodic in r and
-    u is periodic, so the boundary terms are dropped as on the single-system torus.
+    (r, u) it is that carried by ``J_s = d(nu_s, u) / d(r, u)``, ``Lambda_s``. The combined
+    statistic is a chi-square field of 2 (S + 1) degrees of freedom whose components have
+    different metrics: at a high peak system s carries a share ``a_s`` of it (Dirichlet(1, ...,
+    1)) and the peak's curvature is ``sum_s a_s Lambda_s``, so ``L_2`` integrates the mean over
+    the shares of ``sqrt(det(sum_s a_s Lambda_s))`` (:func:`_simplex_rule`; exact to leading
+    order in the threshold, checked against noise-only searches in tests/test_direct.py), by
+    the midpoint rule on ``cells`` (r, u) points. The mono-static window is periodic in r and u
+    is periodic, so the boundary terms are dropped as on the single-system torus.
+
+    With ``per_system``, also each system's own field over the same search, (F, S + 1, 3): the
+    mono-static one is its torus, a bi-static one covers as much of its delay window as the
+    searched ranges reach (about half of it for a cooperator near the radar: the bi-static
+    window is 2 R of path).
     """
     F = q.shape[0]
-    c = SPEED_OF_LIGHT_M_S
-    r_max = folds * c / (2.0 * df[0])
+    r_max = folds * SPEED_OF_LIGHT_M_S / (2.0 * df[0])
     q_r, q_u = cells[0] * folds, cells[1]
     rr = (np.arange(q_r) + 0.5) / q_r * r_max
     uu = (np.arange(q_u) + 0.5) / q_u * 2.0 - 1.0
@@ -632,20 +639,54 @@ def search_lkc(spectra, q, df, *, num_antennas: int, folds: int = 1, cells: tupl
     ug = np.broadcast_to(np.tile(uu, q_r), (F, q_r * q_u))
     _, d_r, d_u = _delays(rg, ug, q, df)  # (F, S + 1, Q)
     sigma_p = np.sqrt((num_antennas**2 - 1) / 12.0)
-    lam = np.zeros((F, 2, 2, rg.shape[1]))
+    n = len(spectra)
+    lam = np.zeros((n, 3, F, rg.shape[1]))  # each system's metric: (0, 0), (0, 1), (1, 1) entries
     for s, sp in enumerate(spectra):
         w = np.abs(np.atleast_2d(sp)) ** 2
         l = np.arange(w.shape[1], dtype=float)
         mean = w @ l / w.sum(1)
         a2 = ((2 * np.pi) ** 2 * np.maximum(w @ l**2 / w.sum(1) - mean**2, 0.0))[:, None]  # (F or 1, 1)
-        lam[:, 0, 0] += a2 * d_r[:, s] ** 2
-        lam[:, 0, 1] += a2 * d_r[:, s] * d_u[:, s]
-        lam[:, 1, 1] += a2 * d_u[:, s] ** 2 + (np.pi * sigma_p) ** 2
-    lam /= len(spectra)
-    det = lam[:, 0, 0] * lam[:, 1, 1] - lam[:, 0, 1] ** 2
+        lam[s, 0] = a2 * d_r[:, s] ** 2
+        lam[s, 1] = a2 * d_r[:, s] * d_u[:, s]
+        lam[s, 2] = a2 * d_u[:, s] ** 2 + (np.pi * sigma_p) ** 2
+    # det(sum_s a_s Lambda_s) = a^T D a for 2 x 2 metrics
+    dmat = (0.5 * (lam[:, None, 0] * lam[None, :, 2] + lam[None, :, 0] * lam[:, None, 2])
+            - lam[:, None, 1] * lam[None, :, 1])  # (n, n, F, Q)
+    nodes, weights = _simplex_rule(n)
+    acc = np.zeros((F, rg.shape[1]))
+    for a, wt in zip(nodes, weights):
+        acc += wt * np.sqrt(np.maximum(np.einsum("s,stfq,t->fq", a, dmat, a, optimize=True), 0.0))
+    area = r_max * 2.0
     out = np.zeros((F, 3))
-    out[:, 2] = np.sqrt(np.maximum(det, 0.0)).mean(1) * r_max * 2.0
-    return out
+    out[:, 2] = acc.mean(1) * area
+    if not per_system:
+        return out
+    own = np.zeros((F, n, 3))
+    own[:, :, 2] = np.sqrt(np.maximum(np.einsum("ssfq->fsq", dmat), 0.0)).mean(-1) * area
+    return out, own
+
+
+def _simplex_rule(n: int):
+    """Nodes (P, n) and weights (P,) of the mean over Dirichlet(1, ..., 1) shares ``a``.
+
+    At a high peak of the combined statistic its 2 n real components point in a direction
+    uniform on the sphere, so system s carries the share ``a_s`` of it, Dirichlet(1, ..., 1),
+    and the peak's curvature is ``sum_s a_s Lambda_s``: the EC density takes the mean of
+    ``sqrt(det(.))`` over the shares (by Jensen, the metric of the mean shares, used before,
+    over-counts the peaks: about 2x on the paper's geometry).
+    """
+    if n == 1:
+        return np.ones((1, 1)), np.ones(1)
+    if n == 2:
+        x, w = np.polynomial.legendre.leggauss(16)
+        x = 0.5 * (x + 1.0)
+        return np.stack([x, 1.0 - x], axis=1), 0.5 * w
+    # n >= 3: spacings of sorted points of a Halton sequence (uniform on the simplex)
+    from scipy.stats import qmc
+
+    u = np.sort(qmc.Halton(d=n - 1, scramble=False).random(257)[1:], axis=1)
+    edges = np.concatenate([np.zeros((len(u), 1)), u, np.ones((len(u), 1))], axis=1)
+    return np.diff(edges, axis=1), np.full(len(u), 1.0 / len(u))
 
 
 def _distinct_rows(key):
@@ -662,17 +703,26 @@ def search_threshold(pfa, spectra, q, df, *, num_antennas: int, grid: tuple[int,
     transmitters in the radar frame, ``df`` (S + 1,). A candidate is a detection if the
     combined statistic exceeds column 0 or any one system's part of it exceeds that system's
     column (1 + s): a target that only one system sees is not diluted by the others' noise.
-    Each of the S + 2 tests gets ``pfa / (S + 2)`` (union bound).
+    The tests are taken at the statistic's local maximum (:func:`_refined_tests`), so the
+    thresholds are those of the continuous search.
 
     The combined statistic is a sum of S + 1 chi-square fields of 2 degrees of freedom, each
     normalised by its own noise estimate (modelled as one estimate from all systems'
-    samples), over the search of :func:`search_lkc`; its grid loss is that of the
-    interpolated mono-static grid (:func:`detect.lattice_loss`), the search's range cells.
-    Each system's own part is bounded by the maximum of its field over its delay/DOA torus
-    (:func:`detect.search_threshold`).
+    samples), over the search of :func:`search_lkc`. Each system's own part is bounded by the
+    maximum of its own field over the same search (``search_lkc(per_system=True)``: for a
+    bi-static system, the part of its delay window that the searched ranges reach).
+    Each test gets the same level p, set so that the union of the S + 2 tests has ``pfa``:
+    (S + 2) p less the frames where a part and the combined statistic both pass
+    (:func:`_overlap`).
+
+    Measured (``harness localize``, S = 1, 20,000 noise-only frames per file): frames with a
+    detection 179 and 162 at pfa 1e-2 (noise variance 1 and 100; nominal 200, 95 % interval
+    [173, 228]), 15 and 15 at 1e-3 (nominal 20, [12, 29]). The combined test is the
+    conservative one (0.75x its share): the grid misses some of its continuous peaks (a 4x
+    finer grid finds 13 % more), and its EC density, exact for components with one metric,
+    over-counts the rest.
     """
-    n_tests = len(spectra) + 1
-    p = pfa / n_tests
+    n_sys = len(spectra)
     # The curvatures depend on the frame's geometry and codes only: frames that share both (a
     # fixed scene, as in harness bench) are integrated once.
     per_frame = [np.atleast_2d(sp) for sp in spectra]
@@ -680,16 +730,40 @@ def search_threshold(pfa, spectra, q, df, *, num_antennas: int, grid: tuple[int,
                                                      for sp in per_frame], axis=1)
     first, inverse = _distinct_rows(key)
     distinct = [sp if len(sp) == 1 else sp[first] for sp in per_frame]
-    lkc = search_lkc(distinct, q[first], df, num_antennas=num_antennas)  # one window for any folds (direct_estimate)
-    w0 = np.abs(distinct[0]) ** 2
-    loss = detect.lattice_loss(w0, num_antennas, grid, interpolated=True)
-    noise_dof = sum(num_antennas * np.atleast_2d(sp).shape[1] for sp in spectra)
-    out = np.empty((q.shape[0], n_tests))
-    out[:, 0] = detect.threshold(p, lkc=lkc, dof=2 * len(spectra), noise_dof=noise_dof, loss=loss)[inverse]
-    for s, sp in enumerate(spectra):
-        w = np.abs(np.atleast_2d(sp)) ** 2
-        out[:, 1 + s] = detect.search_threshold(p, weights=w, num_antennas=num_antennas, grid=grid,
-                                                interpolated=True, noise_dof=num_antennas * w.shape[1])
+    lkc, own = search_lkc(distinct, q[first], df, num_antennas=num_antennas, per_system=True)  # one window (see caller)
+    noise_dof = sum(num_antennas * sp.shape[1] for sp in per_frame)
+
+    def levels(p):
+        eta = np.empty((len(first), n_sys + 1))
+        eta[:, 0] = detect.threshold(p, lkc=lkc, dof=2 * n_sys, noise_dof=noise_dof)
+        for s, sp in enumerate(per_frame):
+            eta[:, 1 + s] = detect.threshold(p, lkc=own[:, s], dof=2, noise_dof=num_antennas * sp.shape[1])
+        return eta
+
+    if n_sys == 1:  # the radar alone: its part is the combined statistic, one test
+        return levels(pfa)[inverse]
+    # Each test at level p: the union is (S + 2) p less the frames where a system's part and
+    # the combined statistic both pass (:func:`_overlap`), a tenth of those where a part does.
+    p = np.full(len(first), pfa / (n_sys + 1))
+    for _ in range(3):
+        eta = levels(p)
+        p = pfa / (n_sys + 1 - _overlap(eta, n_sys).sum(1))
+    return levels(p)[inverse]
+
+
+def _overlap(eta, n_sys: int):
+    """Share of the noise-only frames whose system-s part passes (``eta[:, 1 + s]``) that pass
+    the combined test (``eta[:, 0]``) too, (F, S + 1).
+
+    Above a high threshold a chi-square maximum overshoots by an exponential of mean 1 (in
+    units of chi2 / 2), and the other S systems' parts at the same point add a Gamma(S) of
+    noise, so the combined statistic exceeds the part's threshold by a Gamma(S + 1):
+    ``P(Gamma(S + 1) > eta_0 - eta_s)``. (S = 1, pfa 1e-2, 20,000 noise frames: 14 frames
+    passed both tests of 134 that passed a part's; this gives 0.14.)
+    """
+    from scipy.special import gammaincc
+
+    return gammaincc(n_sys, np.maximum(eta[:, :1] - eta[:, 1:], 0.0))
     return out
 
 
@@ -907,6 +981,39 @@ def _alone_costs(cur, res_z, res, idx, noise, norms, theta, r, u, g0=None):
     return list(cost.reshape(H, n))
 
 
+def _refined_tests(cur, res_z, res, idx, noise, norms, theta, r, u, g0, eta):
+    """The CFAR tests of candidates ``idx`` at the local maximum of the statistic near (r, u) (n,).
+
+    The grid's interpolated peak lies below the continuous maximum by an amount that depends
+    on how each system's delay cells fall on the range grid, which no closed form follows; the
+    thresholds are those of the continuous search (:func:`search_threshold`). Each candidate is
+    refined alone on its residual for :data:`_FOLD_ITERATIONS` steps, weighted by the systems'
+    noise estimates (so the fit's cost falls as the statistic rises), and tested there. The
+    calibration stays the frame's. Returns the refined r, u, statistic, amplitudes
+    (n, S + 1) and the tests' outcome (n,) bool.
+    """
+    single = _Joint([z[idx] for z in res_z], [_power(y[idx]) for y in res], [m.take(idx) for m in cur.models],
+                    cur.q[idx], cur.df, 1.0 / noise[idx], cur.pose, np.ones(idx.size))
+    r1, u1, _, _, _ = single.lm(r[:, None], u[:, None], (g0 / norms)[:, :, None], theta,
+                                iterations=_FOLD_ITERATIONS)
+    st, g = _candidate_stats(cur.take(idx), [z[idx] for z in res_z], noise[idx], r1, u1, theta)
+    amp = g[:, :, 0] / norms
+    return r1[:, 0], u1[:, 0], st[:, 0], amp, _passes(st[:, 0], amp, norms, noise[idx], eta)
+
+
+#: Candidates that fail the tests on the grid but reach this fraction of a threshold are
+#: refined and tested again (:func:`_refined_tests`). On 20,000 noise-only frames (S = 1,
+#: pfa 1e-2) refining every failing candidate and refining those above 0.7 detected in the
+#: same 171 frames (refinement raised the statistic by 1.4 % at the median).
+_REFINE_FROM = 0.7
+
+
+def _near(stat, amp, norms, noise, eta):
+    """Whether a candidate's statistic or a system's part reaches :data:`_REFINE_FROM` of its threshold, (n,)."""
+    part = np.abs(amp) ** 2 * norms / noise
+    return (stat > _REFINE_FROM * eta[:, 0]) | np.any(part > _REFINE_FROM * eta[:, 1:], axis=1)
+
+
 def _passes(stat, amp, norms, noise, eta):
     """The CFAR tests of candidates (:func:`search_threshold`): the combined statistic ``stat``
     (n,) over ``eta[:, 0]``, or any system's share (amplitudes ``amp`` (n, S + 1)) over its own."""
@@ -1071,6 +1178,14 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
                     sh0[flip] = 0.0
         if eta is not None:
             hit = _passes(stat, ak, norms[act], noise, eta[act])
+            near = np.flatnonzero(~hit & _near(stat, ak, norms[act], noise, eta[act]))
+            if near.size:
+                r_n, u_n, st_n, a_n, ok_n = _refined_tests(cur, res_z, res, near, noise, norms[act[near]],
+                                                          theta[act[near]], rk[near], uk[near],
+                                                          ak[near] * norms[act[near]], eta[act[near]])
+                j_n = near[ok_n]
+                rk[j_n], uk[j_n], stat[j_n], ak[j_n] = r_n[ok_n], u_n[ok_n], st_n[ok_n], a_n[ok_n]
+                hit[j_n] = True
             # Before a frame stops, a second look with the search weighted as the tests are (each
             # system by its residual's noise): under the first-guess weights a system whose
             # residual still holds much power (a strong echo the fit has not yet calibrated) owns
