@@ -43,7 +43,7 @@ from harness.localize.direct import direct_block_frames, direct_task, search_fol
 from harness.localize.estimate import Estimates, block_frames, estimate_task
 from harness.localize.parallel import WorkerMemory, peak_rss_mb, process_pool, resolve_workers, stop_pool
 from harness.localize.geometry import bistatic_location, mono_location
-from harness.localize.ghosts import EchoPrior, bistatic_ghosts, joint_ghosts, mono_ghosts
+from harness.localize.ghosts import EchoPrior, bistatic_ghosts, joint_fold_back, joint_ghosts, mono_ghosts
 from harness.localize.pipeline import LocalizerOptions, combine, combine_detected
 from harness.metrics import ErrorAccumulator, SetAccumulator, gospa, match_to_truth
 from harness.radar.signal import observe
@@ -587,17 +587,19 @@ def _finish_detected(job: _Job, *, scenario: Scenario, options: LocalizerOptions
     with profile("localization"):
         for name, idx, _, e in _task_results(job, profile):
             if name == "coop":
+                if prior is not None:
+                    S = e.amplitude.shape[1] - 1
+                    kw = dict(radar_xy=batch.reported_ego_xy_m[idx], coop_xy=batch.all_reported_coop_xy_m[idx, :S],
+                              broadside_rad=batch.reported_ego_heading_rad[idx],
+                              unambiguous_range_m=0.5 * SPEED_OF_LIGHT_M_S * period,
+                              max_echo_range_m=scenario.radar.max_echo_range_m, prior=prior, noise_floor=noise_floor)
+                    power = np.abs(e.amplitude) ** 2 / e.noise_var[..., None]
+                    # a strong echo the fit put in a far fold goes back to the first window
+                    e = dataclasses.replace(e, range_m=joint_fold_back(e.range_m, e.doa_rad, power, **kw))
                 # NaN beyond each frame's count; what lies beyond the gate is not asked for
                 far = ~(e.range_m <= r_gate)
                 if prior is not None:
-                    S = e.amplitude.shape[1] - 1
-                    far |= joint_ghosts(e.range_m, e.doa_rad, np.abs(e.amplitude) ** 2 / e.noise_var[..., None],
-                                        radar_xy=batch.reported_ego_xy_m[idx],
-                                        coop_xy=batch.all_reported_coop_xy_m[idx, :S],
-                                        broadside_rad=batch.reported_ego_heading_rad[idx],
-                                        unambiguous_range_m=0.5 * SPEED_OF_LIGHT_M_S * period,
-                                        max_echo_range_m=scenario.radar.max_echo_range_m, prior=prior,
-                                        noise_floor=noise_floor)
+                    far |= joint_ghosts(e.range_m, e.doa_rad, power, **kw)
                 xy, believed[0][idx], believed[1][idx] = _direct_world(batch, idx, e, pose_unc)
                 direct_xy[idx] = np.where(far[..., None], np.nan, xy)
                 continue

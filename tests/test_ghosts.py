@@ -118,3 +118,23 @@ def test_nearest_fold_likelier_checks_shapes_and_handles_impossible_folds():
         nearest_fold_likelier(p, np.ones((1, 1, 1)), noise_floor=0.002, occlusion=1.0)
     with pytest.raises(ValueError, match="snr_mono"):
         EchoPrior(snr_mono=0.0, snr_bi=1.0, reference_range_m=20.0)
+
+
+def test_joint_fold_back_returns_a_strong_echo_to_the_first_window():
+    # Two detections placed in the second fold by the joint fit: one with the power of a car
+    # at its alias (15 m), one with the power of a car at its own range (65 m). The first goes
+    # back to 15 m, the second stays; no detection (NaN) and a first-window one are untouched.
+    from harness.localize.ghosts import joint_fold_back
+
+    coop = np.array([[[10.0, -30.0]]])
+    r = np.array([[15.0 + R_U, 15.0 + R_U, np.nan, 30.0]])
+    th = np.full((1, 4), 0.2)
+    r2_alias = np.hypot(15.0 * np.cos(0.2) - 10.0, 15.0 * np.sin(0.2) + 30.0)
+    r2_far = np.hypot(r[0, 1] * np.cos(0.2) - 10.0, r[0, 1] * np.sin(0.2) + 30.0)
+    power = np.array([[[PRIOR.mono_mean(15.0), PRIOR.mono_mean(r[0, 1]), 0.0, PRIOR.mono_mean(30.0)],
+                       [PRIOR.bi_mean(15.0, r2_alias), PRIOR.bi_mean(r[0, 1], r2_far), 0.0, 1.0]]])
+    kw = dict(radar_xy=np.zeros((1, 2)), coop_xy=coop, broadside_rad=np.zeros(1), unambiguous_range_m=R_U,
+              max_echo_range_m=150.0, prior=PRIOR, noise_floor=1.0 / (N * L))
+    out = joint_fold_back(r, th, power, **kw)
+    np.testing.assert_allclose(out[0, [0, 1, 3]], [15.0, 15.0 + R_U, 30.0])
+    assert np.isnan(out[0, 2])

@@ -35,7 +35,7 @@ import numpy as np
 from harness.localize.geometry import SPEED_OF_LIGHT_M_S, bistatic_location, radar_to_world
 
 __all__ = ["EchoPrior", "nearest_fold_likelier", "mono_ghosts", "bistatic_ghosts", "joint_ghosts",
-           "DEFAULT_OCCLUSION"]
+           "joint_fold_back", "DEFAULT_OCCLUSION"]
 
 #: Prior probability that a system does not see a target the other systems see (a leg blocked).
 DEFAULT_OCCLUSION = 0.2
@@ -206,3 +206,26 @@ def joint_ghosts(range_m, doa_rad, power, *, radar_xy, coop_xy, broadside_rad, u
     keep = nearest_fold_likelier(np.moveaxis(np.asarray(power, float), 1, 2), mean, noise_floor=noise_floor,
                                  occlusion=prior.occlusion)
     return np.isfinite(r0) & np.isfinite(th) & ~keep
+
+
+def joint_fold_back(range_m, doa_rad, power, *, radar_xy, coop_xy, broadside_rad, unambiguous_range_m: float,
+                    max_echo_range_m: float, prior: EchoPrior, noise_floor) -> np.ndarray:
+    """Joint detections' ranges with each far-fold one moved to its alias in the first window
+    where the radar equation makes the alias the likelier fold, (F, K).
+
+    The joint fit (:mod:`harness.localize.direct`) places a detection in a farther fold where
+    that fold's bi-static delays explain the data better than the alias's. With metres of pose
+    error the bi-static delays are metres off, and strong near echoes went to far folds (and
+    out of the asked-for region): :func:`joint_ghosts`' rule, taken from the alias (arguments
+    as there), decides those as it decides the first window's, by the echoes' power. A
+    detection whose power fits its far fold stays there.
+    """
+    r = np.asarray(range_m, dtype=float)
+    far = r > unambiguous_range_m  # NaN (no detection) compares False
+    if not far.any():
+        return r
+    alias = np.where(far, np.mod(r, unambiguous_range_m), r)
+    ghost = joint_ghosts(alias, doa_rad, power, radar_xy=radar_xy, coop_xy=coop_xy, broadside_rad=broadside_rad,
+                         unambiguous_range_m=unambiguous_range_m, max_echo_range_m=max_echo_range_m, prior=prior,
+                         noise_floor=noise_floor)
+    return np.where(far & ~ghost, alias, r)
