@@ -50,7 +50,8 @@ from harness.radar.signal import observe
 from harness.radar.waveform import SPEED_OF_LIGHT_M_S, random_code
 from harness.localize.geometry import radar_to_world, world_to_radar
 from harness.scene.folding import fold_delay, window_start_bi_s, window_start_mono_s
-from harness.scene.pose import PoseUncertainty, calibrated_ego_pose, draw_pose_errors, with_pose_errors
+from harness.scene.pose import (PoseUncertainty, bistatic_delay_var_s2, calibrated_ego_pose, draw_pose_errors,
+                                 with_pose_errors)
 
 __all__ = ["run_scenario", "RunResult", "METHODS", "CRB_COLUMNS", "localize_frames", "format_profile"]
 
@@ -594,8 +595,15 @@ def _finish_detected(job: _Job, *, scenario: Scenario, options: LocalizerOptions
                               unambiguous_range_m=0.5 * SPEED_OF_LIGHT_M_S * period,
                               max_echo_range_m=scenario.radar.max_echo_range_m, prior=prior, noise_floor=noise_floor)
                     power = np.abs(e.amplitude) ** 2 / e.noise_var[..., None]
-                    # a strong echo the fit put in a far fold goes back to the first window
-                    e = dataclasses.replace(e, range_m=joint_fold_back(e.range_m, e.doa_rad, power, **kw))
+                    # where the pose leaves the folds' bi-static delays alike, their powers decide
+                    r_alias = np.mod(e.range_m, kw["unambiguous_range_m"])
+                    alias_xy = radar_to_world(np.stack([r_alias * np.cos(e.doa_rad), r_alias * np.sin(e.doa_rad)], -1),
+                                              kw["radar_xy"], kw["broadside_rad"])
+                    path_std = SPEED_OF_LIGHT_M_S * np.sqrt(np.stack(
+                        [bistatic_delay_var_s2(np.nan_to_num(alias_xy), kw["radar_xy"], kw["coop_xy"][:, s], pose_unc)
+                         for s in range(S)], -1))
+                    e = dataclasses.replace(e, range_m=joint_fold_back(e.range_m, e.doa_rad, power, path_std_m=path_std,
+                                                                       **kw))
                 # NaN beyond each frame's count; what lies beyond the gate is not asked for
                 far = ~(e.range_m <= r_gate)
                 if prior is not None:

@@ -120,21 +120,25 @@ def test_nearest_fold_likelier_checks_shapes_and_handles_impossible_folds():
         EchoPrior(snr_mono=0.0, snr_bi=1.0, reference_range_m=20.0)
 
 
-def test_joint_fold_back_returns_a_strong_echo_to_the_first_window():
-    # Two detections placed in the second fold by the joint fit: one with the power of a car
-    # at its alias (15 m), one with the power of a car at its own range (65 m). The first goes
-    # back to 15 m, the second stays; no detection (NaN) and a first-window one are untouched.
+@pytest.mark.parametrize("path_std_m", [1.0, 0.0])
+def test_joint_fold_back_returns_a_strong_echo_to_the_first_window(path_std_m):
+    # Two detections the joint fit put in the second fold, the cooperator 1 m beside the radar
+    # (its paths to a fold and to the alias differ by about a whole bi-static window): one
+    # with the power of a car at its alias (15 m), one with that of a car at its own range
+    # (65 m). Where the pose leaves the paths 1 m uncertain, the first goes back to 15 m and
+    # the second stays; with an exact pose the fit's choice stands for both. No detection
+    # (NaN) and a first-window one are untouched.
     from harness.localize.ghosts import joint_fold_back
 
-    coop = np.array([[[10.0, -30.0]]])
+    coop = np.array([[[0.0, 1.0]]])
     r = np.array([[15.0 + R_U, 15.0 + R_U, np.nan, 30.0]])
     th = np.full((1, 4), 0.2)
-    r2_alias = np.hypot(15.0 * np.cos(0.2) - 10.0, 15.0 * np.sin(0.2) + 30.0)
-    r2_far = np.hypot(r[0, 1] * np.cos(0.2) - 10.0, r[0, 1] * np.sin(0.2) + 30.0)
+    leg2 = lambda rr: np.hypot(rr * np.cos(0.2), rr * np.sin(0.2) - 1.0)
     power = np.array([[[PRIOR.mono_mean(15.0), PRIOR.mono_mean(r[0, 1]), 0.0, PRIOR.mono_mean(30.0)],
-                       [PRIOR.bi_mean(15.0, r2_alias), PRIOR.bi_mean(r[0, 1], r2_far), 0.0, 1.0]]])
+                       [PRIOR.bi_mean(15.0, leg2(15.0)), PRIOR.bi_mean(r[0, 1], leg2(r[0, 1])), 0.0, 1.0]]])
     kw = dict(radar_xy=np.zeros((1, 2)), coop_xy=coop, broadside_rad=np.zeros(1), unambiguous_range_m=R_U,
               max_echo_range_m=150.0, prior=PRIOR, noise_floor=1.0 / (N * L))
-    out = joint_fold_back(r, th, power, **kw)
-    np.testing.assert_allclose(out[0, [0, 1, 3]], [15.0, 15.0 + R_U, 30.0])
+    out = joint_fold_back(r, th, power, path_std_m=path_std_m, **kw)
+    first = 15.0 if path_std_m > 0 else 15.0 + R_U
+    np.testing.assert_allclose(out[0, [0, 1, 3]], [first, 15.0 + R_U, 30.0])
     assert np.isnan(out[0, 2])

@@ -209,23 +209,50 @@ def joint_ghosts(range_m, doa_rad, power, *, radar_xy, coop_xy, broadside_rad, u
 
 
 def joint_fold_back(range_m, doa_rad, power, *, radar_xy, coop_xy, broadside_rad, unambiguous_range_m: float,
-                    max_echo_range_m: float, prior: EchoPrior, noise_floor) -> np.ndarray:
-    """Joint detections' ranges with each far-fold one moved to its alias in the first window
-    where the radar equation makes the alias the likelier fold, (F, K).
+                    max_echo_range_m: float, prior: EchoPrior, noise_floor, path_std_m) -> np.ndarray:
+    """Joint detections' ranges, each far-fold one moved to its alias in the first window where
+    the bi-static delays cannot tell the two apart and the radar equation makes the alias the
+    likelier fold, (F, K).
 
     The joint fit (:mod:`harness.localize.direct`) places a detection in a farther fold where
-    that fold's bi-static delays explain the data better than the alias's. With metres of pose
-    error the bi-static delays are metres off, and strong near echoes went to far folds (and
-    out of the asked-for region): :func:`joint_ghosts`' rule, taken from the alias (arguments
-    as there), decides those as it decides the first window's, by the echoes' power. A
-    detection whose power fits its far fold stays there.
+    that fold's bi-static delays explain the data better than the alias's. Where the two
+    folds' bi-static paths differ, modulo the bi-static window (``2 R`` of path), by less than
+    3 ``path_std_m`` for every cooperator, the reported geometry's error can flip that choice
+    (with 1 m of GNSS error strong near echoes went to far folds and out of the asked-for
+    region); there only the power tells the folds apart, and :func:`joint_ghosts`' rule, taken
+    from the alias, decides. Elsewhere the fit's choice stands: the power rule's reference
+    target is a car, and a truck in a far fold looks like a near car (``motorway``: moving
+    every far-fold detection whose power fits the alias better raised coop's false estimates
+    from 0.20 to 0.30 per frame).
+
+    Parameters
+    ----------
+    range_m, doa_rad, power, radar_xy, coop_xy, broadside_rad, unambiguous_range_m, max_echo_range_m, prior, noise_floor
+        As :func:`joint_ghosts`.
+    path_std_m : array_like, shape (F, K, S) or broadcastable
+        Standard deviation of each bi-static path that the reported geometry's errors allow
+        (:func:`harness.scene.pose.bistatic_delay_var_s2` times c), metres; 0 where exact.
     """
     r = np.asarray(range_m, dtype=float)
     far = r > unambiguous_range_m  # NaN (no detection) compares False
     if not far.any():
         return r
     alias = np.where(far, np.mod(r, unambiguous_range_m), r)
-    ghost = joint_ghosts(alias, doa_rad, power, radar_xy=radar_xy, coop_xy=coop_xy, broadside_rad=broadside_rad,
+    th = np.asarray(doa_rad, dtype=float)
+    F, K = r.shape
+    radar_xy, coop_xy = np.asarray(radar_xy, float), np.asarray(coop_xy, float)
+
+    def paths(rr):  # (F, K, S): each cooperator's bi-static path excess to the location
+        local = np.stack([rr * np.cos(th), rr * np.sin(th)], -1)
+        xy = radar_to_world(np.nan_to_num(local), radar_xy, broadside_rad)
+        base = np.linalg.norm(coop_xy - radar_xy[:, None], axis=-1)[:, None]  # (F, 1, S)
+        return (np.linalg.norm(xy - radar_xy[:, None], axis=-1)[..., None]
+                + np.linalg.norm(xy[:, :, None] - coop_xy[:, None], axis=-1) - base)
+
+    window = 2.0 * unambiguous_range_m
+    gap = np.abs(np.mod(paths(r) - paths(alias) + 0.5 * window, window) - 0.5 * window)
+    blind = np.all(gap < 3.0 * np.broadcast_to(np.asarray(path_std_m, float), gap.shape), axis=-1)
+    ghost = joint_ghosts(alias, th, power, radar_xy=radar_xy, coop_xy=coop_xy, broadside_rad=broadside_rad,
                          unambiguous_range_m=unambiguous_range_m, max_echo_range_m=max_echo_range_m, prior=prior,
                          noise_floor=noise_floor)
-    return np.where(far & ~ghost, alias, r)
+    return np.where(far & blind & ~ghost, alias, r)
