@@ -428,3 +428,29 @@ def test_systems_decades_apart_in_scale_are_found_as_at_unit_scale():
     np.testing.assert_array_equal(far.count, unit.count)
     assert (unit.count == 4).mean() > 0.95
     np.testing.assert_allclose(far.xy_m, unit.xy_m, rtol=0, atol=1e-3)
+
+
+def test_each_systems_search_curvature_is_its_field_over_the_searched_ranges():
+    # The mono-static field covers its delay torus once: its L_2 is the torus's. A bi-static
+    # field covers what the searched ranges reach of its window, so its L_2 is the torus's
+    # times the mean over u of the window share between r = 0 and r = R (the path grows
+    # monotonically with r): for a cooperator 30 m ahead, under half of it.
+    from harness.localize import detect
+    from harness.localize.direct import search_lkc
+    from harness.radar.waveform import code_spectrum, random_code
+
+    rng = np.random.default_rng(5)
+    sp = [code_spectrum(random_code(rng, L))[None] for _ in range(2)]
+    q = np.array([[[30.0, 0.0]]])
+    df = np.full(2, BW / L)
+    comb, own = search_lkc(sp, q, df, num_antennas=N, per_system=True, cells=(256, 128))
+    torus = [detect.torus_lkc(N, np.abs(s) ** 2)[0, 2] for s in sp]
+    np.testing.assert_allclose(own[0, 0, 2], torus[0], rtol=1e-9)
+    r_u = 299792458.0 / (2 * df[0])
+    u = (np.arange(4096) + 0.5) / 4096 * 2 - 1
+    far = np.hypot(r_u * np.sqrt(1 - u**2) - 30.0, r_u * u)
+    share = np.mean((r_u + far - 30.0) / (2 * r_u))  # bi-static window: 2 R of path
+    assert 0.3 < share < 0.6
+    np.testing.assert_allclose(own[0, 1, 2], share * torus[1], rtol=0.02)
+    # the combined field is rougher than either of its parts
+    assert max(own[0, :, 2]) < comb[0, 2]
