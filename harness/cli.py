@@ -203,7 +203,7 @@ def _cmd_localize(args: argparse.Namespace) -> int:
 
         check_output_file(args.out)
     localize_files(args.files, options=options, out=None if args.out is None else Path(args.out),
-                   max_targets=args.max_targets, detection=args.detection)
+                   max_targets=args.max_targets, detection=args.detection, progress=not args.quiet)
     return 0
 
 
@@ -322,6 +322,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--cooperative", choices=COOPERATIVE_METHODS, default="direct",
                    help="coop rows: direct, the joint position-domain fit of both systems (default, as in harness "
                         "run); two_step, the association and fusion of the single systems' estimates")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=_cmd_localize)
 
     p = sub.add_parser("bench", help="frames/s and MSE of the default cooperative localizer against the number of "

@@ -35,8 +35,14 @@ def _direct(obs, idx, sel, options: LocalizerOptions, k: int | None):
     return est.xy_m, counts
 
 
+#: Frames localized per call (:func:`localize_files`): the progress bar's step. Every frame's
+#: estimate is its own, whatever else is in the call, so the table does not depend on it.
+CHUNK_FRAMES = 1000
+
+
 def localize_files(files, *, options: LocalizerOptions = LocalizerOptions(), out: Path | None = None,
-                   max_targets: int | None = MAX_TARGETS, detection: str | None = None) -> pd.DataFrame:
+                   max_targets: int | None = MAX_TARGETS, detection: str | None = None, progress: bool = False,
+                   chunk_frames: int = CHUNK_FRAMES) -> pd.DataFrame:
     """Localize each file; one CSV row per estimate (``system`` mono, bi or coop) and frame.
 
     ``detection`` (``--detection``): ``known`` extracts each frame's ``num_targets``,
@@ -50,7 +56,8 @@ def localize_files(files, *, options: LocalizerOptions = LocalizerOptions(), out
     each system's order (strongest first; coop rows follow the mono-static order they were
     fused in). Coop rows carry the location and empty delay/DOA/amplitude: the joint fit of
     both systems with ``options.cooperative == "direct"`` (the default; strongest first), the
-    two-step fusion with ``"two_step"``.
+    two-step fusion with ``"two_step"``. ``progress``: a bar over the frames (stderr), which
+    are localized ``chunk_frames`` at a time.
 
     Raises
     ------
@@ -74,8 +81,14 @@ def localize_files(files, *, options: LocalizerOptions = LocalizerOptions(), out
         if m_tau < max(l, l_bi) or m_theta < n:
             raise UserError(f"{name}: --grid {m_tau} {m_theta} is smaller than the observation (L, N) = "
                             f"({max(l, l_bi)}, {n}); give at least --grid {max(m_tau, l, l_bi)} {max(m_theta, n)}")
+    if int(chunk_frames) != chunk_frames or chunk_frames < 1:
+        raise ValueError(f"chunk_frames must be a positive integer, got {chunk_frames!r}")
+    from tqdm import tqdm
+
     tables = []
     order = {"mono": 0, "bi": 1, "coop": 2}
+    bar = tqdm(total=sum(obs.num_frames for _, obs in observations), unit="frame", desc="localize",
+               disable=not progress)
     for name, obs in observations:
         rows = []
         mode = detection or ("known" if obs.num_targets is not None else "cfar")
@@ -84,8 +97,10 @@ def localize_files(files, *, options: LocalizerOptions = LocalizerOptions(), out
         if mode == "cfar" and max_targets is not None:
             opts = replace(opts, max_targets=min(opts.max_targets, max_targets))
         ks = np.broadcast_to(np.asarray(obs.num_targets if mode == "known" else 0), (F,))
-        for k in np.unique(ks):
-            idx = np.flatnonzero(ks == k)
+        chunks = [same_k[i:i + chunk_frames] for k in np.unique(ks)
+                  for same_k in [np.flatnonzero(ks == k)] for i in range(0, same_k.size, chunk_frames)]
+        for idx in chunks:
+            k = ks[idx[0]]
             sel = lambda x, nd: x[idx] if np.ndim(x) == nd else x  # noqa: E731  (per-frame or shared)
             loc = localize(
                 obs.y_mono[idx], obs.y_bi[idx], code_mono=sel(obs.code_mono, 2), code_bi=sel(obs.code_bi, 2),
@@ -106,9 +121,11 @@ def localize_files(files, *, options: LocalizerOptions = LocalizerOptions(), out
                     "doa_rad": est.doa_rad[f, r] if est else np.nan,
                     "amplitude": np.abs(est.amplitude[f, r]) if est else np.nan,
                 }))
+            bar.update(idx.size)
         part = pd.concat(rows, ignore_index=True)
         tables.append(part.assign(_s=part["system"].map(order)).sort_values(["frame", "_s", "rank"], kind="stable")
                       .drop(columns="_s"))
+    bar.close()
     table = pd.concat(tables, ignore_index=True) if tables else pd.DataFrame(columns=list(COLUMNS))
     table = table[list(COLUMNS)]
     if out is None:

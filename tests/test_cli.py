@@ -320,3 +320,27 @@ def test_localize_frames_known_counts(tmp_path):
     assert main(["localize", str(tmp_path / "k.npz"), "--detection", "cfar", "--out", str(tmp_path / "c.csv")]) == 0
     c = pd.read_csv(tmp_path / "c.csv")
     assert set(c.frame) <= set(range(6)) and (c[c.system == "mono"].groupby("frame").size() >= 4).all()
+
+
+def test_localize_chunks_do_not_change_the_table(tmp_path, capsys):
+    """The frames go through the estimators ``chunk_frames`` at a time (the progress bar's
+    step): each frame's estimate is its own, so the table is the same as from one call."""
+    from harness.localize.pipeline import LocalizerOptions
+    from harness.offline import localize_files
+
+    noise_only = np.arange(7) % 3 == 0
+    _framed_file(tmp_path / "c.npz", 7, noise_only=noise_only, num_targets=False)
+    whole = localize_files([tmp_path / "c.npz"], options=LocalizerOptions(), chunk_frames=1000)
+    parts = localize_files([tmp_path / "c.npz"], options=LocalizerOptions(), chunk_frames=3, progress=True)
+    pd.testing.assert_frame_equal(whole, parts)
+    assert "localize" in capsys.readouterr().err  # the bar
+    with pytest.raises(ValueError, match="chunk_frames"):
+        localize_files([tmp_path / "c.npz"], chunk_frames=0)
+
+
+def test_localize_quiet_has_no_bar(tmp_path, capsys):
+    _framed_file(tmp_path / "q.npz", 2, noise_only=np.zeros(2, bool), num_targets=False)
+    assert main(["localize", str(tmp_path / "q.npz"), "--out", str(tmp_path / "q.csv"), "--quiet"]) == 0
+    assert "frame/s" not in capsys.readouterr().err
+    assert main(["localize", str(tmp_path / "q.npz"), "--out", str(tmp_path / "q2.csv")]) == 0
+    assert "localize" in capsys.readouterr().err

@@ -764,7 +764,6 @@ def _overlap(eta, n_sys: int):
     from scipy.special import gammaincc
 
     return gammaincc(n_sys, np.maximum(eta[:, :1] - eta[:, 1:], 0.0))
-    return out
 
 
 def direct_estimate(
