@@ -237,6 +237,10 @@ class LocalizerConfig:
         "radar_equation", "cfar: where an echo's range fold is not told by the delays, the power the radar "
                           "equation predicts at each fold decides it (harness.localize.ghosts): folded "
                           "ghosts of vehicles beyond the window are dropped; none: the nearest fold is kept")
+    duplicates: Literal["drop", "keep"] = _f(
+        "drop", "cfar, direct: a joint detection that is another's bi-static echo, displaced along the same "
+                "bearing by the reported pose's error (bi-static paths within 3 sigma of the pose's), is dropped "
+                "(harness.localize.ghosts.joint_duplicates); keep: every detection is reported")
 
 
 @dataclass(frozen=True)

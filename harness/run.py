@@ -43,7 +43,7 @@ from harness.localize.direct import direct_block_frames, direct_task, search_fol
 from harness.localize.estimate import Estimates, block_frames, estimate_task
 from harness.localize.parallel import WorkerMemory, peak_rss_mb, process_pool, resolve_workers, stop_pool
 from harness.localize.geometry import bistatic_location, mono_location
-from harness.localize.ghosts import EchoPrior, bistatic_ghosts, joint_fold_back, joint_ghosts, mono_ghosts
+from harness.localize.ghosts import EchoPrior, bistatic_ghosts, joint_fold_back, joint_duplicates, joint_ghosts, mono_ghosts
 from harness.localize.pipeline import LocalizerOptions, combine, combine_detected
 from harness.metrics import ErrorAccumulator, SetAccumulator, gospa, match_to_truth
 from harness.radar.signal import observe
@@ -563,6 +563,20 @@ def _gospa_rows(batch: FrameBatch, parts, c_m: float) -> dict[str, np.ndarray]:
             "gospa_rel_m": g["gospa_rel_m"], "c_m": np.full(frame.size, float(c_m))}
 
 
+def _joint_duplicates(batch, idx, e, pose_unc, num_antennas: int) -> np.ndarray:
+    """:func:`harness.localize.ghosts.joint_duplicates` of the joint detections ``e`` of frames ``idx``, (n, K)."""
+    S = e.amplitude.shape[1] - 1
+    radar_xy, heading = batch.reported_ego_xy_m[idx], batch.reported_ego_heading_rad[idx]
+    coop_xy = batch.all_reported_coop_xy_m[idx, :S]
+    local = np.stack([e.range_m * np.cos(e.doa_rad), e.range_m * np.sin(e.doa_rad)], -1)
+    xy = np.nan_to_num(radar_to_world(np.nan_to_num(local), radar_xy, heading))
+    path_std = SPEED_OF_LIGHT_M_S * np.sqrt(np.stack(
+        [bistatic_delay_var_s2(xy, radar_xy, coop_xy[:, s], pose_unc) for s in range(S)], -1))
+    power = np.abs(e.amplitude) ** 2 / e.noise_var[..., None]
+    return joint_duplicates(e.range_m, e.doa_rad, power, radar_xy=radar_xy, coop_xy=coop_xy, broadside_rad=heading,
+                            path_std_m=path_std, num_antennas=num_antennas)
+
+
 def _finish_detected(job: _Job, *, scenario: Scenario, options: LocalizerOptions, profile: _Profile):
     """:func:`finish_frames` with detected counts: one row per true target (hit or miss) and per false estimate.
 
@@ -608,6 +622,8 @@ def _finish_detected(job: _Job, *, scenario: Scenario, options: LocalizerOptions
                 far = ~(e.range_m <= r_gate)
                 if prior is not None:
                     far |= joint_ghosts(e.range_m, e.doa_rad, power, **kw)
+                if options.duplicates == "drop" and e.amplitude.shape[1] > 1 and e.range_m.shape[1] > 1:
+                    far |= _joint_duplicates(batch, idx, e, pose_unc, N)
                 xy, believed[0][idx], believed[1][idx] = _direct_world(batch, idx, e, pose_unc)
                 direct_xy[idx] = np.where(far[..., None], np.nan, xy)
                 continue

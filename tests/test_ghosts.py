@@ -142,3 +142,49 @@ def test_joint_fold_back_returns_a_strong_echo_to_the_first_window(path_std_m):
     first = 15.0 if path_std_m > 0 else 15.0 + R_U
     np.testing.assert_allclose(out[0, [0, 1, 3]], [first, 15.0 + R_U, 30.0])
     assert np.isnan(out[0, 2])
+
+
+def _pair(u_j=0.0, mono=(100.0, 1.0), bi=(1.0, 100.0), r=(20.0, 22.0)):
+    """Two joint detections of one frame: the radar at the origin looking along +x, one
+    cooperator 30 m ahead; i carries mono-static power ``mono[0]``, j bi-static ``bi[1]``."""
+    th = np.array([[0.0, np.arcsin(u_j)]])
+    power = np.array([[list(mono), list(bi)]])  # (F, S + 1, K)
+    kw = dict(radar_xy=np.zeros((1, 2)), coop_xy=np.array([[[30.0, 0.0]]]), broadside_rad=np.zeros(1),
+              num_antennas=10)
+    return np.array([list(r)]), th, power, kw
+
+
+@pytest.mark.parametrize("path_std_m, dropped", [(2.5, True), (1.0, False), (0.0, False)])
+def test_joint_duplicates_drops_a_displaced_bistatic_echo_only_where_the_pose_allows_it(path_std_m, dropped):
+    """j lies 3 m behind i on i's bearing, beyond the cooperator, with the bi-static power
+    that i lacks: bi-static paths 40 + 10 = 50 m and 43 + 13 = 56 m. j is i's copy where
+    that 6 m gap is within 3 path sigma (2.5 m: 7.5 m), not where the pose pins the path
+    down (1 m: 3 m; exact)."""
+    from harness.localize.ghosts import joint_duplicates
+
+    r, th, power, kw = _pair(r=(40.0, 43.0))
+    out = joint_duplicates(r, th, power, path_std_m=np.full((1, 2, 1), path_std_m), **kw)
+    assert out[0, 1] == dropped
+    assert not out[0, 0]  # the radar's detection always stays
+
+
+@pytest.mark.parametrize("change", ["other_beam", "j_mono_dominated", "i_bi_dominated", "j_weaker_in_bi", "nan"])
+def test_joint_duplicates_keeps_what_is_not_a_copy(change):
+    from harness.localize.ghosts import joint_duplicates
+
+    args = dict(r=(40.0, 43.0))
+    if change == "other_beam":
+        args["u_j"] = 0.15  # 1.5 / N away: another bearing
+    elif change == "j_mono_dominated":
+        args["mono"] = (100.0, 200.0)
+    elif change == "i_bi_dominated":
+        args["bi"] = (150.0, 100.0)
+        args["mono"] = (100.0, 1.0)
+    elif change == "j_weaker_in_bi":
+        args["bi"] = (90.0, 80.0)
+        args["mono"] = (100.0, 1.0)
+    elif change == "nan":
+        args["r"] = (40.0, np.nan)
+    r, th, power, kw = _pair(**args)
+    out = joint_duplicates(r, th, power, path_std_m=np.full((1, 2, 1), 5.0), **kw)
+    assert not out.any()

@@ -35,7 +35,7 @@ import numpy as np
 from harness.localize.geometry import SPEED_OF_LIGHT_M_S, bistatic_location, radar_to_world
 
 __all__ = ["EchoPrior", "nearest_fold_likelier", "mono_ghosts", "bistatic_ghosts", "joint_ghosts",
-           "joint_fold_back", "DEFAULT_OCCLUSION"]
+           "joint_fold_back", "joint_duplicates", "DEFAULT_OCCLUSION"]
 
 #: Prior probability that a system does not see a target the other systems see (a leg blocked).
 DEFAULT_OCCLUSION = 0.2
@@ -256,3 +256,63 @@ def joint_fold_back(range_m, doa_rad, power, *, radar_xy, coop_xy, broadside_rad
                          unambiguous_range_m=unambiguous_range_m, max_echo_range_m=max_echo_range_m, prior=prior,
                          noise_floor=noise_floor)
     return np.where(far & blind & ~ghost, alias, r)
+
+
+def joint_duplicates(range_m, doa_rad, power, *, radar_xy, coop_xy, broadside_rad, path_std_m,
+                     num_antennas: int) -> np.ndarray:
+    """Joint detections that are another detection's bi-static echo, displaced by the reported
+    geometry's error, (F, K) bool.
+
+    With metres of GNSS error the cooperator's reported position puts a target's bi-static
+    delay metres from where its mono-static delay and DOA put it, beyond what the frame's
+    calibration absorbed. The joint fit then finds the target twice: where the radar sees it
+    (mono-static power, little bi-static) and, along the same bearing, where the cooperator's
+    delay says (bi-static power, little mono-static). In the ego's frame the second is a false
+    estimate beside a hit (`rush_hour` at 1 m: coop's estimates with another within 3 m rose
+    from 48 of 13,487 hits at 0.1 m to 944 of 13,754). Detection j is such a copy of
+    detection i where
+
+    - their DOAs lie within half a main lobe (``|u_i - u_j| < 1 / N``),
+    - i carries more mono-static power than any of its bi-static parts, and j more in some
+      cooperator s than in its mono-static part and than i in s,
+    - and the two locations' bi-static paths for that cooperator differ by less than 3 path
+      sigma (``path_std_m`` at i): the reported geometry cannot tell them apart.
+
+    With decimetre poses the last condition spans about a range cell, where two vehicles
+    cannot be; it only matters where the pose is metres off.
+
+    Parameters
+    ----------
+    range_m, doa_rad : (F, K)
+        Radar-frame range and DOA; NaN: no detection.
+    power : (F, S + 1, K)
+        Each system's fitted ``|a|^2 / sigma^2``, the mono-static system first.
+    radar_xy : (F, 2); coop_xy : (F, S, 2); broadside_rad : (F,)
+        The reported geometry.
+    path_std_m : (F, K, S)
+        Standard deviation of each detection's bi-static path that the reported geometry's
+        errors allow (:func:`harness.scene.pose.bistatic_delay_var_s2` times c).
+    num_antennas : int
+    """
+    r = np.asarray(range_m, dtype=float)
+    th = np.asarray(doa_rad, dtype=float)
+    p = np.asarray(power, dtype=float)
+    F, K = r.shape
+    if K < 2:
+        return np.zeros((F, K), dtype=bool)
+    radar_xy, coop_xy = np.asarray(radar_xy, float), np.asarray(coop_xy, float)
+    valid = np.isfinite(r)
+    local = np.stack([r * np.cos(th), r * np.sin(th)], -1)
+    xy = radar_to_world(np.nan_to_num(local), radar_xy, broadside_rad)
+    path = (np.linalg.norm(xy - radar_xy[:, None], axis=-1)[..., None]
+            + np.linalg.norm(xy[:, :, None] - coop_xy[:, None], axis=-1))  # (F, K, S)
+    mono, bi = p[:, 0], np.moveaxis(p[:, 1:], 1, 2)  # (F, K), (F, K, S)
+    u = np.sin(th)
+    # pairs (i, j) as axes 1 and 2
+    same_beam = np.abs(u[:, :, None] - u[:, None, :]) < 1.0 / num_antennas
+    radar_i = np.all(mono[..., None] > bi, axis=-1)[:, :, None]  # (F, K, 1)
+    close = np.abs(path[:, :, None] - path[:, None, :]) < 3.0 * np.asarray(path_std_m, float)[:, :, None]
+    echo_j = (bi[:, None, :] > mono[:, None, :, None]) & (bi[:, None, :] > bi[:, :, None])  # (F, i, j, S)
+    copy = same_beam & radar_i & np.any(close & echo_j, axis=-1)
+    copy &= valid[:, :, None] & valid[:, None, :] & ~np.eye(K, dtype=bool)
+    return copy.any(axis=1)

@@ -31,6 +31,8 @@ __all__ = ["COOPERATIVE_METHODS", "LocalizerOptions", "Localization", "localize"
 
 #: How a detection's range fold is chosen where the delays leave it open (LocalizerOptions.fold_prior).
 FOLD_PRIORS = ("radar_equation", "none")
+#: What becomes of a joint detection that is another's displaced bi-static echo (LocalizerOptions.duplicates).
+DUPLICATES = ("drop", "keep")
 
 
 @dataclass(frozen=True)
@@ -60,6 +62,10 @@ class LocalizerOptions:
         ``cfar`` in a scene with echoes beyond the window (``harness run``): a detection
         whose fold the delays do not tell goes to the fold the echo's power makes likelier
         (:mod:`harness.localize.ghosts`); ``none`` keeps the nearest.
+    duplicates : {"drop", "keep"}
+        ``cfar``, ``direct`` in ``harness run``: a joint detection that is another's bi-static
+        echo, displaced along its bearing by the reported pose's error, is dropped
+        (:func:`harness.localize.ghosts.joint_duplicates`); ``keep`` reports it.
     """
 
     estimator: str = "nomp"
@@ -71,6 +77,7 @@ class LocalizerOptions:
     pfa: float = DEFAULT_PFA
     max_targets: int = DEFAULT_MAX_TARGETS
     fold_prior: str = "radar_equation"
+    duplicates: str = "drop"
     workers: int | None = field(default=None, compare=False)
 
     def __post_init__(self) -> None:
@@ -81,6 +88,7 @@ class LocalizerOptions:
             ("cooperative", self.cooperative, COOPERATIVE_METHODS),
             ("detection", self.detection, DETECTIONS),
             ("fold_prior", self.fold_prior, FOLD_PRIORS),
+            ("duplicates", self.duplicates, DUPLICATES),
         ):
             if value not in known:
                 raise ValueError(f"unknown {name} {value!r}; known: {', '.join(known)}")
