@@ -239,7 +239,8 @@ class LocalizerConfig:
                           "ghosts of vehicles beyond the window are dropped; none: the nearest fold is kept")
     duplicates: Literal["drop", "keep"] = _f(
         "drop", "cfar, direct: a joint detection that is another's bi-static echo, displaced along the same "
-                "bearing by the reported pose's error (bi-static paths within 3 sigma of the pose's), is dropped "
+                "bearing by the reported pose's error (bi-static paths within 3 sigma of the pose's, where 3 sigma "
+                "exceeds a range cell, c / B), is dropped "
                 "(harness.localize.ghosts.joint_duplicates); keep: every detection is reported")
 
 

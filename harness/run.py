@@ -563,7 +563,7 @@ def _gospa_rows(batch: FrameBatch, parts, c_m: float) -> dict[str, np.ndarray]:
             "gospa_rel_m": g["gospa_rel_m"], "c_m": np.full(frame.size, float(c_m))}
 
 
-def _joint_duplicates(batch, idx, e, pose_unc, num_antennas: int) -> np.ndarray:
+def _joint_duplicates(batch, idx, e, pose_unc, num_antennas: int, bandwidth_hz: float) -> np.ndarray:
     """:func:`harness.localize.ghosts.joint_duplicates` of the joint detections ``e`` of frames ``idx``, (n, K)."""
     S = e.amplitude.shape[1] - 1
     radar_xy, heading = batch.reported_ego_xy_m[idx], batch.reported_ego_heading_rad[idx]
@@ -574,7 +574,8 @@ def _joint_duplicates(batch, idx, e, pose_unc, num_antennas: int) -> np.ndarray:
         [bistatic_delay_var_s2(xy, radar_xy, coop_xy[:, s], pose_unc) for s in range(S)], -1))
     power = np.abs(e.amplitude) ** 2 / e.noise_var[..., None]
     return joint_duplicates(e.range_m, e.doa_rad, power, radar_xy=radar_xy, coop_xy=coop_xy, broadside_rad=heading,
-                            path_std_m=path_std, num_antennas=num_antennas)
+                            path_std_m=path_std, num_antennas=num_antennas,
+                            path_cell_m=SPEED_OF_LIGHT_M_S / bandwidth_hz)
 
 
 def _finish_detected(job: _Job, *, scenario: Scenario, options: LocalizerOptions, profile: _Profile):
@@ -623,7 +624,7 @@ def _finish_detected(job: _Job, *, scenario: Scenario, options: LocalizerOptions
                 if prior is not None:
                     far |= joint_ghosts(e.range_m, e.doa_rad, power, **kw)
                 if options.duplicates == "drop" and e.amplitude.shape[1] > 1 and e.range_m.shape[1] > 1:
-                    far |= _joint_duplicates(batch, idx, e, pose_unc, N)
+                    far |= _joint_duplicates(batch, idx, e, pose_unc, N, bw)
                 xy, believed[0][idx], believed[1][idx] = _direct_world(batch, idx, e, pose_unc)
                 direct_xy[idx] = np.where(far[..., None], np.nan, xy)
                 continue

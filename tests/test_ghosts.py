@@ -150,7 +150,7 @@ def _pair(u_j=0.0, mono=(100.0, 1.0), bi=(1.0, 100.0), r=(20.0, 22.0)):
     th = np.array([[0.0, np.arcsin(u_j)]])
     power = np.array([[list(mono), list(bi)]])  # (F, S + 1, K)
     kw = dict(radar_xy=np.zeros((1, 2)), coop_xy=np.array([[[30.0, 0.0]]]), broadside_rad=np.zeros(1),
-              num_antennas=10)
+              num_antennas=10, path_cell_m=2.0)
     return np.array([list(r)]), th, power, kw
 
 
@@ -188,3 +188,16 @@ def test_joint_duplicates_keeps_what_is_not_a_copy(change):
     r, th, power, kw = _pair(**args)
     out = joint_duplicates(r, th, power, path_std_m=np.full((1, 2, 1), 5.0), **kw)
     assert not out.any()
+
+
+@pytest.mark.parametrize("path_cell_m, dropped", [(2.0, False), (1.0, True)])
+def test_joint_duplicates_leaves_poses_within_a_range_cell_alone(path_cell_m, dropped):
+    """Paths 50 and 51 m, 0.6 m of path sigma: within 3 sigma (1.8 m), but an echo displaced
+    by less than a 2 m cell is absorbed by one fit, so a second detection there is another
+    vehicle; with a 1 m cell it is the copy."""
+    from harness.localize.ghosts import joint_duplicates
+
+    r, th, power, kw = _pair(r=(40.0, 40.5))
+    kw["path_cell_m"] = path_cell_m
+    out = joint_duplicates(r, th, power, path_std_m=np.full((1, 2, 1), 0.6), **kw)
+    assert out[0, 1] == dropped

@@ -259,7 +259,7 @@ def joint_fold_back(range_m, doa_rad, power, *, radar_xy, coop_xy, broadside_rad
 
 
 def joint_duplicates(range_m, doa_rad, power, *, radar_xy, coop_xy, broadside_rad, path_std_m,
-                     num_antennas: int) -> np.ndarray:
+                     num_antennas: int, path_cell_m: float) -> np.ndarray:
     """Joint detections that are another detection's bi-static echo, displaced by the reported
     geometry's error, (F, K) bool.
 
@@ -268,18 +268,21 @@ def joint_duplicates(range_m, doa_rad, power, *, radar_xy, coop_xy, broadside_ra
     calibration absorbed. The joint fit then finds the target twice: where the radar sees it
     (mono-static power, little bi-static) and, along the same bearing, where the cooperator's
     delay says (bi-static power, little mono-static). In the ego's frame the second is a false
-    estimate beside a hit (`rush_hour` at 1 m: coop's estimates with another within 3 m rose
-    from 48 of 13,487 hits at 0.1 m to 944 of 13,754). Detection j is such a copy of
-    detection i where
+    estimate beside a hit (``rush_hour``, 180 s: coop's hits with another estimate within
+    3 m were 48 at 0.1 m of GNSS error and 944 at 1 m, with 13,487 and 13,754 estimates).
+    Detection j is such a copy of detection i where
 
     - their DOAs lie within half a main lobe (``|u_i - u_j| < 1 / N``),
     - i carries more mono-static power than any of its bi-static parts, and j more in some
       cooperator s than in its mono-static part and than i in s,
     - and the two locations' bi-static paths for that cooperator differ by less than 3 path
-      sigma (``path_std_m`` at i): the reported geometry cannot tell them apart.
+      sigma (``path_std_m`` at i), where 3 sigma exceeds a bi-static range cell
+      (``path_cell_m``, c / B of path): the reported geometry cannot tell them apart, and it
+      can displace an echo by more than the cell within which one fit absorbs it.
 
-    With decimetre poses the last condition spans about a range cell, where two vehicles
-    cannot be; it only matters where the pose is metres off.
+    The last condition leaves decimetre poses alone (3 sigma about 0.5 m at 0.1 m and 0.3 ns,
+    against a 2 m cell at 150 MHz). Without it, `motorway`'s coop Pd fell 0.9765 -> 0.9718:
+    within 1 / N in u, two vehicles' bi-static paths match to half a metre often enough.
 
     Parameters
     ----------
@@ -293,6 +296,8 @@ def joint_duplicates(range_m, doa_rad, power, *, radar_xy, coop_xy, broadside_ra
         Standard deviation of each detection's bi-static path that the reported geometry's
         errors allow (:func:`harness.scene.pose.bistatic_delay_var_s2` times c).
     num_antennas : int
+    path_cell_m : float
+        A bi-static range cell in path, ``c / B``, metres.
     """
     r = np.asarray(range_m, dtype=float)
     th = np.asarray(doa_rad, dtype=float)
@@ -311,7 +316,8 @@ def joint_duplicates(range_m, doa_rad, power, *, radar_xy, coop_xy, broadside_ra
     # pairs (i, j) as axes 1 and 2
     same_beam = np.abs(u[:, :, None] - u[:, None, :]) < 1.0 / num_antennas
     radar_i = np.all(mono[..., None] > bi, axis=-1)[:, :, None]  # (F, K, 1)
-    close = np.abs(path[:, :, None] - path[:, None, :]) < 3.0 * np.asarray(path_std_m, float)[:, :, None]
+    spread = 3.0 * np.broadcast_to(np.asarray(path_std_m, float), path.shape)[:, :, None]  # (F, i, 1, S)
+    close = (np.abs(path[:, :, None] - path[:, None, :]) < spread) & (spread > path_cell_m)
     echo_j = (bi[:, None, :] > mono[:, None, :, None]) & (bi[:, None, :] > bi[:, :, None])  # (F, i, j, S)
     copy = same_beam & radar_i & np.any(close & echo_j, axis=-1)
     copy &= valid[:, :, None] & valid[:, None, :] & ~np.eye(K, dtype=bool)
