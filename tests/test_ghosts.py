@@ -201,3 +201,19 @@ def test_joint_duplicates_leaves_poses_within_a_range_cell_alone(path_cell_m, dr
     kw["path_cell_m"] = path_cell_m
     out = joint_duplicates(r, th, power, path_std_m=np.full((1, 2, 1), 0.6), **kw)
     assert out[0, 1] == dropped
+
+
+def test_joint_duplicates_with_two_cooperators_follows_the_one_that_carries_the_copy():
+    """S = 2: j carries cooperator 2's power. Cooperator 1 (30 m ahead) pins its path down
+    (sigma 0); cooperator 2 (40 m ahead) does not (2.5 m), so j is the copy through 2."""
+    from harness.localize.ghosts import joint_duplicates
+
+    r, th = np.array([[45.0, 48.0]]), np.zeros((1, 2))
+    power = np.array([[[100.0, 1.0], [1.0, 1.0], [1.0, 100.0]]])  # (F, S + 1, K)
+    kw = dict(radar_xy=np.zeros((1, 2)), coop_xy=np.array([[[30.0, 0.0], [40.0, 0.0]]]), broadside_rad=np.zeros(1),
+              num_antennas=10, path_cell_m=2.0)
+    std = np.zeros((1, 2, 2))
+    std[..., 1] = 2.5
+    assert joint_duplicates(r, th, power, path_std_m=std, **kw).tolist() == [[False, True]]
+    std = std[..., ::-1].copy()  # the uncertain cooperator carries no power of j
+    assert not joint_duplicates(r, th, power, path_std_m=std, **kw).any()
