@@ -563,19 +563,13 @@ def _gospa_rows(batch: FrameBatch, parts, c_m: float) -> dict[str, np.ndarray]:
             "gospa_rel_m": g["gospa_rel_m"], "c_m": np.full(frame.size, float(c_m))}
 
 
-def _joint_duplicates(batch, idx, e, pose_unc, num_antennas: int, bandwidth_hz: float) -> np.ndarray:
-    """:func:`harness.localize.ghosts.joint_duplicates` of the joint detections ``e`` of frames ``idx``, (n, K)."""
-    S = e.amplitude.shape[1] - 1
-    radar_xy, heading = batch.reported_ego_xy_m[idx], batch.reported_ego_heading_rad[idx]
-    coop_xy = batch.all_reported_coop_xy_m[idx, :S]
-    local = np.stack([e.range_m * np.cos(e.doa_rad), e.range_m * np.sin(e.doa_rad)], -1)
-    xy = np.nan_to_num(radar_to_world(np.nan_to_num(local), radar_xy, heading))
-    path_std = SPEED_OF_LIGHT_M_S * np.sqrt(np.stack(
-        [bistatic_delay_var_s2(xy, radar_xy, coop_xy[:, s], pose_unc) for s in range(S)], -1))
-    power = np.abs(e.amplitude) ** 2 / e.noise_var[..., None]
-    return joint_duplicates(e.range_m, e.doa_rad, power, radar_xy=radar_xy, coop_xy=coop_xy, broadside_rad=heading,
-                            path_std_m=path_std, num_antennas=num_antennas,
-                            path_cell_m=SPEED_OF_LIGHT_M_S / bandwidth_hz)
+def _path_std_m(range_m, doa_rad, pose_unc, *, radar_xy, coop_xy, broadside_rad) -> np.ndarray:
+    """Standard deviation of each cooperator's bi-static path to the radar-frame locations
+    (range_m, doa_rad) (n, K) that the reported geometry's errors allow, metres, (n, K, S)."""
+    local = np.stack([range_m * np.cos(doa_rad), range_m * np.sin(doa_rad)], -1)
+    xy = radar_to_world(np.nan_to_num(local), radar_xy, broadside_rad)
+    return SPEED_OF_LIGHT_M_S * np.sqrt(np.stack(
+        [bistatic_delay_var_s2(xy, radar_xy, coop_xy[:, s], pose_unc) for s in range(coop_xy.shape[1])], -1))
 
 
 def _finish_detected(job: _Job, *, scenario: Scenario, options: LocalizerOptions, profile: _Profile):
@@ -603,28 +597,25 @@ def _finish_detected(job: _Job, *, scenario: Scenario, options: LocalizerOptions
     with profile("localization"):
         for name, idx, _, e in _task_results(job, profile):
             if name == "coop":
+                S = e.amplitude.shape[1] - 1
+                geo = dict(radar_xy=batch.reported_ego_xy_m[idx], coop_xy=batch.all_reported_coop_xy_m[idx, :S],
+                           broadside_rad=batch.reported_ego_heading_rad[idx])
+                power = np.abs(e.amplitude) ** 2 / e.noise_var[..., None]
                 if prior is not None:
-                    S = e.amplitude.shape[1] - 1
-                    kw = dict(radar_xy=batch.reported_ego_xy_m[idx], coop_xy=batch.all_reported_coop_xy_m[idx, :S],
-                              broadside_rad=batch.reported_ego_heading_rad[idx],
-                              unambiguous_range_m=0.5 * SPEED_OF_LIGHT_M_S * period,
+                    kw = dict(geo, unambiguous_range_m=0.5 * SPEED_OF_LIGHT_M_S * period,
                               max_echo_range_m=scenario.radar.max_echo_range_m, prior=prior, noise_floor=noise_floor)
-                    power = np.abs(e.amplitude) ** 2 / e.noise_var[..., None]
                     # where the pose leaves the folds' bi-static delays alike, their powers decide
-                    r_alias = np.mod(e.range_m, kw["unambiguous_range_m"])
-                    alias_xy = radar_to_world(np.stack([r_alias * np.cos(e.doa_rad), r_alias * np.sin(e.doa_rad)], -1),
-                                              kw["radar_xy"], kw["broadside_rad"])
-                    path_std = SPEED_OF_LIGHT_M_S * np.sqrt(np.stack(
-                        [bistatic_delay_var_s2(np.nan_to_num(alias_xy), kw["radar_xy"], kw["coop_xy"][:, s], pose_unc)
-                         for s in range(S)], -1))
+                    path_std = _path_std_m(np.mod(e.range_m, kw["unambiguous_range_m"]), e.doa_rad, pose_unc, **geo)
                     e = dataclasses.replace(e, range_m=joint_fold_back(e.range_m, e.doa_rad, power, path_std_m=path_std,
                                                                        **kw))
                 # NaN beyond each frame's count; what lies beyond the gate is not asked for
                 far = ~(e.range_m <= r_gate)
                 if prior is not None:
                     far |= joint_ghosts(e.range_m, e.doa_rad, power, **kw)
-                if options.duplicates == "drop" and e.amplitude.shape[1] > 1 and e.range_m.shape[1] > 1:
-                    far |= _joint_duplicates(batch, idx, e, pose_unc, N, bw)
+                if options.duplicates == "drop" and S > 0 and e.range_m.shape[1] > 1:
+                    far |= joint_duplicates(e.range_m, e.doa_rad, power, **geo, num_antennas=N,
+                                            path_cell_m=SPEED_OF_LIGHT_M_S / bw,
+                                            path_std_m=_path_std_m(e.range_m, e.doa_rad, pose_unc, **geo))
                 xy, believed[0][idx], believed[1][idx] = _direct_world(batch, idx, e, pose_unc)
                 direct_xy[idx] = np.where(far[..., None], np.nan, xy)
                 continue

@@ -208,6 +208,17 @@ def joint_ghosts(range_m, doa_rad, power, *, radar_xy, coop_xy, broadside_rad, u
     return np.isfinite(r0) & np.isfinite(th) & ~keep
 
 
+def _path_excess(range_m, doa_rad, radar_xy, coop_xy, broadside_rad) -> np.ndarray:
+    """Each cooperator's bi-static path excess (radar to target to cooperator, less the
+    baseline) to the radar-frame locations (range_m, doa_rad) (F, K), metres, (F, K, S); NaN
+    locations are taken at the radar."""
+    local = np.stack([range_m * np.cos(doa_rad), range_m * np.sin(doa_rad)], -1)
+    xy = radar_to_world(np.nan_to_num(local), radar_xy, broadside_rad)
+    base = np.linalg.norm(coop_xy - radar_xy[:, None], axis=-1)[:, None]  # (F, 1, S)
+    return (np.linalg.norm(xy - radar_xy[:, None], axis=-1)[..., None]
+            + np.linalg.norm(xy[:, :, None] - coop_xy[:, None], axis=-1) - base)
+
+
 def joint_fold_back(range_m, doa_rad, power, *, radar_xy, coop_xy, broadside_rad, unambiguous_range_m: float,
                     max_echo_range_m: float, prior: EchoPrior, noise_floor, path_std_m) -> np.ndarray:
     """Joint detections' ranges, each far-fold one moved to its alias in the first window where
@@ -239,18 +250,11 @@ def joint_fold_back(range_m, doa_rad, power, *, radar_xy, coop_xy, broadside_rad
         return r
     alias = np.where(far, np.mod(r, unambiguous_range_m), r)
     th = np.asarray(doa_rad, dtype=float)
-    F, K = r.shape
     radar_xy, coop_xy = np.asarray(radar_xy, float), np.asarray(coop_xy, float)
-
-    def paths(rr):  # (F, K, S): each cooperator's bi-static path excess to the location
-        local = np.stack([rr * np.cos(th), rr * np.sin(th)], -1)
-        xy = radar_to_world(np.nan_to_num(local), radar_xy, broadside_rad)
-        base = np.linalg.norm(coop_xy - radar_xy[:, None], axis=-1)[:, None]  # (F, 1, S)
-        return (np.linalg.norm(xy - radar_xy[:, None], axis=-1)[..., None]
-                + np.linalg.norm(xy[:, :, None] - coop_xy[:, None], axis=-1) - base)
-
     window = 2.0 * unambiguous_range_m
-    gap = np.abs(np.mod(paths(r) - paths(alias) + 0.5 * window, window) - 0.5 * window)
+    gap = np.abs(np.mod(_path_excess(r, th, radar_xy, coop_xy, broadside_rad)
+                        - _path_excess(alias, th, radar_xy, coop_xy, broadside_rad) + 0.5 * window, window)
+                 - 0.5 * window)
     blind = np.all(gap < 3.0 * np.broadcast_to(np.asarray(path_std_m, float), gap.shape), axis=-1)
     ghost = joint_ghosts(alias, th, power, radar_xy=radar_xy, coop_xy=coop_xy, broadside_rad=broadside_rad,
                          unambiguous_range_m=unambiguous_range_m, max_echo_range_m=max_echo_range_m, prior=prior,
@@ -305,12 +309,8 @@ def joint_duplicates(range_m, doa_rad, power, *, radar_xy, coop_xy, broadside_ra
     F, K = r.shape
     if K < 2:
         return np.zeros((F, K), dtype=bool)
-    radar_xy, coop_xy = np.asarray(radar_xy, float), np.asarray(coop_xy, float)
     valid = np.isfinite(r)
-    local = np.stack([r * np.cos(th), r * np.sin(th)], -1)
-    xy = radar_to_world(np.nan_to_num(local), radar_xy, broadside_rad)
-    path = (np.linalg.norm(xy - radar_xy[:, None], axis=-1)[..., None]
-            + np.linalg.norm(xy[:, :, None] - coop_xy[:, None], axis=-1))  # (F, K, S)
+    path = _path_excess(r, th, np.asarray(radar_xy, float), np.asarray(coop_xy, float), broadside_rad)
     mono, bi = p[:, 0], np.moveaxis(p[:, 1:], 1, 2)  # (F, K), (F, K, S)
     u = np.sin(th)
     # pairs (i, j) as axes 1 and 2
