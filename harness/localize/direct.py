@@ -1207,6 +1207,32 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
                 if warm:
                     sh0[j2] = 0.0
                 hit[j2] = True
+            # Last, each system's own peak: a part's threshold is for that part's maximum over
+            # the search (search_threshold), which need not be where the combined statistic
+            # peaks. The search maximises a bi-static residual over the offsets the pose allows,
+            # so the leftover of an echo the calibration does not explain yet can own its peak
+            # and fail the tests there while the radar's own targets wait (rush_hour, 1 m of
+            # GNSS error: frames stopped at 2 of the 7 targets the radar alone detects).
+            alone = np.flatnonzero(~hit)
+            for s in range(n_sys):
+                if alone.size == 0:
+                    break
+                one = np.zeros((alone.size, n_sys))
+                one[:, s] = 1.0 / norms[act[alone], s]
+                i_r3, i_t3 = _statistic_peaks([z[alone] for z in res_z], one, maps, grid, windows[act[alone]], folds,
+                                              rows=at[act[alone]])
+                r3, u3 = _to_params(i_r3[:, 0], i_t3[:, 0], folds * m_tau, m_theta, dr_m)  # the nearest window
+                r3 = np.maximum(r3, _MIN_RANGE_M)
+                st3, g3 = _candidate_stats(cur.take(alone), [z[alone] for z in res_z], noise[alone], r3[:, None],
+                                           u3[:, None], theta[act[alone]])
+                a3 = g3[:, :, 0] / norms[act[alone]]
+                ok3 = _passes(st3[:, 0], a3, norms[act[alone]], noise[alone], eta[act[alone]])
+                j3 = alone[ok3]
+                rk[j3], uk[j3], ak[j3] = r3[ok3], u3[ok3], a3[ok3]
+                if warm:
+                    sh0[j3] = 0.0
+                hit[j3] = True
+                alone = alone[~ok3]
             if not hit.all():
                 last_fit(act[~hit], k, noise[~hit])
                 keep = np.flatnonzero(hit)
