@@ -393,6 +393,26 @@ def test_a_real_frame_whose_bistatic_residual_owns_the_search_finds_every_target
     assert dist.min(1).max() < 0.5, dist.min(1)
 
 
+def test_a_real_frame_whose_search_a_bistatic_leftover_owns_finds_the_radars_targets():
+    # One frame of rush_hour (seed 3, t = 177.5 s, ego 674) with 1 m of GNSS error on the ego
+    # and the cooperator (pose.position_std_m = 1, heading 0.2 deg): seven cars 14-41 m away,
+    # the cooperator 18 m off to the left and seeing one of them. After two detections the
+    # bi-static residual still held an echo the calibration did not explain; the search,
+    # which maximises it over the offsets the pose allows, put its peak there (78 m, bi-static
+    # part 6.6 against a threshold of 16.5), and the frame stopped with 2 of the 7 cars, which
+    # the radar alone detects. Each system's own peak is tested before a frame stops.
+    # Tolerance: 0.5 m in the radar frame, 5x the largest relative CRB of the seven (0.10 m).
+    d = np.load(Path(__file__).with_name("data") / "rush_hour_stop_frame.npz")
+    pose = PoseUncertainty(position_std_m=float(d["position_std_m"]), heading_std_rad=float(d["heading_std_rad"]),
+                           clock_std_s=float(d["clock_std_s"]))
+    est = direct_estimate([d["y_mono"][None], d["y_bi"][None]], [d["code_mono"], d["code_bi"]], bandwidth_hz=150e6,
+                          radar_xy=d["radar_xy"], coop_xy=d["coop_xy"], broadside_rad=float(d["broadside_rad"]),
+                          detection="cfar", pfa=1e-3, max_targets=40, pose=pose, search_range_m=150.0)
+    local = np.stack([est.range_m[0] * np.cos(est.doa_rad[0]), est.range_m[0] * np.sin(est.doa_rad[0])], -1)
+    dist = np.nan_to_num(np.linalg.norm(local[None] - d["targets_local"][:, None], axis=-1), nan=np.inf)
+    assert dist.min(1).max() < 0.5, dist.min(1)
+
+
 @pytest.mark.parametrize("n", [24, 80])
 def test_the_normal_equations_are_solved_as_lu_solves_them_cholesky_or_not(n):
     from harness.localize.direct import _CHOLESKY_FROM, _solve_spd

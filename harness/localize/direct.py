@@ -804,11 +804,12 @@ def direct_estimate(
     num_targets : int, optional
         K, the number of targets to extract (``detection="known"``; ignored by ``"cfar"``).
     detection : {"known", "cfar"}
-        ``"known"``: extract exactly ``num_targets``. ``"cfar"``: each frame stops at the
-        first candidate whose combined statistic (each system's matched-filter power at the
-        location over its residual noise power, summed) is not above the threshold at which
-        a frame of noise alone gives a detection with probability ``pfa``
-        (:func:`search_threshold`), after at most ``max_targets``.
+        ``"known"``: extract exactly ``num_targets``. ``"cfar"``: each frame stops when
+        neither the search's peak nor any system's own peak passes the tests: the combined
+        statistic (each system's matched-filter power at the location over its residual
+        noise power, summed) or one system's part of it above the threshold at which a
+        frame of noise alone gives a detection with probability ``pfa``
+        (:func:`search_threshold`); after at most ``max_targets``.
     pfa : float
         Per-frame false-alarm probability of ``"cfar"``, in (0, 0.1].
     max_targets : int
