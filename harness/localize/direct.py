@@ -715,9 +715,10 @@ def search_threshold(pfa, spectra, q, df, *, num_antennas: int, grid: tuple[int,
     (S + 2) p less the frames where a part and the combined statistic both pass
     (:func:`_overlap`).
 
-    Measured (``harness localize``, S = 1, 20,000 noise-only frames per file): frames with a
-    detection 179 and 162 at pfa 1e-2 (noise variance 1 and 100; nominal 200, 95 % interval
-    [173, 228]), 15 and 15 at 1e-3 (nominal 20, [12, 29]). The combined test is the
+    Measured (``harness localize``, S = 1, 20,000 noise-only frames per file, each system's
+    own peak tested before a frame stops): frames with a detection 182 and 172 at pfa 1e-2
+    (noise variance 1 and 100; nominal 200, 95 % interval [173, 228]), 16 and 16 at 1e-3
+    (nominal 20, [12, 29]). The combined test is the
     conservative one (0.75x its share): the grid misses some of its continuous peaks (a 4x
     finer grid finds 13 % more), and its EC density, exact for components with one metric,
     over-counts the rest.
