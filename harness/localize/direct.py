@@ -1214,8 +1214,9 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
             # peaks. The search maximises a bi-static residual over the offsets the pose allows,
             # so the leftover of an echo the calibration does not explain yet can own its peak
             # and fail the tests there while the radar's own targets wait (rush_hour, 1 m of
-            # GNSS error: frames stopped at 2 of the 7 targets the radar alone detects).
-            alone = np.flatnonzero(~hit)
+            # GNSS error: frames stopped at 2 of the 7 targets the radar alone detects). The
+            # radar alone (S = 0): the search's peak is its own.
+            alone = np.flatnonzero(~hit) if n_sys > 1 else np.empty(0, dtype=int)
             for s in range(n_sys):
                 if alone.size == 0:
                     break
