@@ -43,7 +43,8 @@ from harness.localize.direct import direct_block_frames, direct_task, search_fol
 from harness.localize.estimate import Estimates, block_frames, estimate_task
 from harness.localize.parallel import WorkerMemory, peak_rss_mb, process_pool, resolve_workers, stop_pool
 from harness.localize.geometry import bistatic_location, mono_location
-from harness.localize.ghosts import EchoPrior, bistatic_ghosts, joint_fold_back, joint_duplicates, joint_ghosts, mono_ghosts
+from harness.localize.ghosts import (EchoPrior, bistatic_ghosts, joint_coincident, joint_duplicates, joint_fold_back,
+                                     joint_ghosts, mono_ghosts)
 from harness.localize.pipeline import LocalizerOptions, combine, combine_detected
 from harness.metrics import ErrorAccumulator, SetAccumulator, gospa, match_to_truth
 from harness.radar.signal import observe
@@ -616,6 +617,8 @@ def _finish_detected(job: _Job, *, scenario: Scenario, options: LocalizerOptions
                     far |= joint_duplicates(e.range_m, e.doa_rad, power, **geo, num_antennas=N,
                                             path_cell_m=SPEED_OF_LIGHT_M_S / bw,
                                             path_std_m=_path_std_m(e.range_m, e.doa_rad, pose_unc, **geo))
+                    far |= joint_coincident(np.where(far, np.nan, e.range_m), e.doa_rad, power, num_antennas=N,
+                                            range_cell_m=SPEED_OF_LIGHT_M_S / (2.0 * bw))
                 xy, believed[0][idx], believed[1][idx] = _direct_world(batch, idx, e, pose_unc)
                 direct_xy[idx] = np.where(far[..., None], np.nan, xy)
                 continue

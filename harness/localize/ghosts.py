@@ -35,7 +35,7 @@ import numpy as np
 from harness.localize.geometry import SPEED_OF_LIGHT_M_S, bistatic_location, radar_to_world
 
 __all__ = ["EchoPrior", "nearest_fold_likelier", "mono_ghosts", "bistatic_ghosts", "joint_ghosts",
-           "joint_fold_back", "joint_duplicates", "DEFAULT_OCCLUSION"]
+           "joint_fold_back", "joint_duplicates", "joint_coincident", "DEFAULT_OCCLUSION"]
 
 #: Prior probability that a system does not see a target the other systems see (a leg blocked).
 DEFAULT_OCCLUSION = 0.2
@@ -322,3 +322,55 @@ def joint_duplicates(range_m, doa_rad, power, *, radar_xy, coop_xy, broadside_ra
     copy = same_beam & radar_i & np.any(close & echo_j, axis=-1)
     copy &= valid[:, :, None] & valid[:, None, :] & ~np.eye(K, dtype=bool)
     return copy.any(axis=1)
+
+
+#: Detections closer than this share of a mono-static resolution cell, in range (c / 2B) and in
+#: sin(DOA) (2 / N) at once, are one echo (:func:`joint_coincident`).
+COINCIDENT_CELLS = 0.25
+
+
+def joint_coincident(range_m, doa_rad, power, *, num_antennas: int, range_cell_m: float,
+                     cells: float = COINCIDENT_CELLS) -> np.ndarray:
+    """Joint detections within a quarter of a resolution cell of a stronger one, (F, K) bool.
+
+    Two atoms that close are not two vehicles: no pair of targets a radar resolves is a
+    quarter of a cell apart in range and angle at once (at 50 m, 0.05 in sin(DOA) is 2.5 m
+    across; cars in adjacent lanes are 3.2 m apart), and a vehicle behind another on one
+    bearing is occluded. They are the fit's second atom on one strong echo that its model
+    does not explain to the noise floor: with metres of GNSS error a strong car's bi-static
+    delays disagree with its mono-static delay by more than the calibration absorbs, and the
+    residual left at its location passes the tests again (`game/DRT`, two cooperators, 1 m of
+    GNSS error: 29 % of coop's false estimates lay within 0.6 m of another coop estimate;
+    `rush_hour` at the defaults: 17 %). The weaker (less power summed over the systems) is
+    dropped, the stronger kept.
+
+    Parameters
+    ----------
+    range_m, doa_rad : (F, K)
+        Radar-frame range and DOA; NaN: no detection.
+    power : (F, S + 1, K)
+        Each system's fitted ``|a|^2 / sigma^2``.
+    num_antennas : int
+        N: a DOA cell is 2 / N in sin(DOA).
+    range_cell_m : float
+        A mono-static range cell, ``c / (2 B)``, metres.
+    cells : float
+        The share of a cell, in (0, 1).
+    """
+    if not 0 < cells < 1:
+        raise ValueError(f"cells must be in (0, 1), got {cells}")
+    r = np.asarray(range_m, dtype=float)
+    u = np.sin(np.asarray(doa_rad, dtype=float))
+    total = np.nansum(np.asarray(power, dtype=float), axis=1)  # (F, K)
+    F, K = r.shape
+    if K < 2:
+        return np.zeros((F, K), dtype=bool)
+    valid = np.isfinite(r) & np.isfinite(u)
+    with np.errstate(invalid="ignore"):
+        close = ((np.abs(r[:, :, None] - r[:, None, :]) < cells * range_cell_m)
+                 & (np.abs(u[:, :, None] - u[:, None, :]) < cells * 2.0 / num_antennas))
+    # i (axis 1) is stronger than j (axis 2); ties go to the earlier detection
+    order = np.arange(K)
+    stronger = (total[:, :, None] > total[:, None, :]) | (
+        (total[:, :, None] == total[:, None, :]) & (order[:, None] < order[None, :]))
+    return np.any(close & stronger & valid[:, :, None] & valid[:, None, :], axis=1)
