@@ -217,3 +217,24 @@ def test_joint_duplicates_with_two_cooperators_follows_the_one_that_carries_the_
     assert joint_duplicates(r, th, power, path_std_m=std, **kw).tolist() == [[False, True]]
     std = std[..., ::-1].copy()  # the uncertain cooperator carries no power of j
     assert not joint_duplicates(r, th, power, path_std_m=std, **kw).any()
+
+
+def test_joint_coincident_drops_the_weaker_of_two_atoms_on_one_echo_and_nothing_resolvable():
+    from harness.localize.ghosts import joint_coincident
+
+    cell, N = 1.0, 10  # c / 2B at 150 MHz, and 2 / N = 0.2 in sin(DOA)
+    # frame 0: two atoms 0.1 m and 0.01 in u apart, the second stronger -> the first goes
+    # frame 1: 0.3 m apart in range (over a quarter cell) -> both stay
+    # frame 2: cars in adjacent lanes at 50 m, the same range: 3.2 m across -> both stay
+    # frame 3: equal power on one spot -> the later goes; a NaN slot is nobody's copy
+    u_lane = 3.2 / 50.0
+    r = np.array([[20.0, 20.1, 35.0], [20.0, 20.3, np.nan], [50.0, 50.0, np.nan], [12.0, 12.0, np.nan]])
+    u = np.array([[0.30, 0.31, -0.5], [0.30, 0.30, 0.0], [0.0, u_lane, 0.0], [0.1, 0.1, 0.1]])
+    p = np.zeros((4, 2, 3))
+    p[:, 0] = [[5.0, 1.0, 2.0], [5.0, 1.0, 0.0], [5.0, 4.0, 0.0], [3.0, 3.0, 0.0]]
+    p[:, 1] = [[0.0, 9.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [1.0, 1.0, 0.0]]
+    drop = joint_coincident(r, np.arcsin(u), p, num_antennas=N, range_cell_m=cell)
+    assert drop.tolist() == [[True, False, False], [False, False, False], [False, False, False],
+                             [False, True, False]]
+    with pytest.raises(ValueError, match="cells"):
+        joint_coincident(r, np.arcsin(u), p, num_antennas=N, range_cell_m=cell, cells=1.5)
