@@ -241,7 +241,9 @@ class LocalizerConfig:
         "drop", "cfar, direct: a joint detection that is another's bi-static echo, displaced along the same "
                 "bearing by the reported pose's error (bi-static paths within 3 sigma of the pose's, where 3 sigma "
                 "exceeds a range cell, c / B), is dropped "
-                "(harness.localize.ghosts.joint_duplicates); keep: every detection is reported")
+                "(harness.localize.ghosts.joint_duplicates), and so is one within a quarter of a resolution cell "
+                "of a stronger one, in range and angle at once (joint_coincident); keep: every detection is "
+                "reported")
 
 
 @dataclass(frozen=True)

@@ -65,7 +65,9 @@ class LocalizerOptions:
     duplicates : {"drop", "keep"}
         ``cfar``, ``direct`` in ``harness run``: a joint detection that is another's bi-static
         echo, displaced along its bearing by the reported pose's error, is dropped
-        (:func:`harness.localize.ghosts.joint_duplicates`); ``keep`` reports it.
+        (:func:`harness.localize.ghosts.joint_duplicates`), and so is one within a quarter
+        of a resolution cell of a stronger one (:func:`~harness.localize.ghosts.joint_coincident`:
+        a second atom on one echo); ``keep`` reports them.
     """
 
     estimator: str = "nomp"
