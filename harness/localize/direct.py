@@ -1187,6 +1187,25 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
                 j_n = near[ok_n]
                 rk[j_n], uk[j_n], stat[j_n], ak[j_n] = r_n[ok_n], u_n[ok_n], st_n[ok_n], a_n[ok_n]
                 hit[j_n] = True
+
+            def look(idx, scales):
+                """Test the nearest window's peak of the search weighted by ``scales`` in frames
+                ``idx`` (of ``act``), taking it where it passes; returns which passed."""
+                i_r2, i_t2 = _statistic_peaks([z[idx] for z in res_z], scales, maps, grid, windows[act[idx]], folds,
+                                              rows=at[act[idx]])
+                r2, u2 = _to_params(i_r2[:, 0], i_t2[:, 0], folds * m_tau, m_theta, dr_m)
+                r2 = np.maximum(r2, _MIN_RANGE_M)
+                st2, g2 = _candidate_stats(cur.take(idx), [z[idx] for z in res_z], noise[idx], r2[:, None],
+                                           u2[:, None], theta[act[idx]])
+                a2 = g2[:, :, 0] / norms[act[idx]]
+                ok = _passes(st2[:, 0], a2, norms[act[idx]], noise[idx], eta[act[idx]])
+                j2 = idx[ok]
+                rk[j2], uk[j2], ak[j2] = r2[ok], u2[ok], a2[ok]
+                if warm:
+                    sh0[j2] = 0.0
+                hit[j2] = True
+                return ok
+
             # Before a frame stops, a second look with the search weighted as the tests are (each
             # system by its residual's noise): under the first-guess weights a system whose
             # residual still holds much power (a strong echo the fit has not yet calibrated) owns
@@ -1196,19 +1215,7 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
             rel = noise * cur.weights
             miss = np.flatnonzero(~hit & (np.ptp(np.log(rel), axis=1) > np.log(1.5)))
             if miss.size:
-                i_r2, i_t2 = _statistic_peaks([z[miss] for z in res_z], 1.0 / (noise[miss] * norms[act[miss]]),
-                                              maps, grid, windows[act[miss]], folds, rows=at[act[miss]])
-                r2, u2 = _to_params(i_r2[:, 0], i_t2[:, 0], folds * m_tau, m_theta, dr_m)
-                r2 = np.maximum(r2, _MIN_RANGE_M)
-                st2, g2 = _candidate_stats(cur.take(miss), [z[miss] for z in res_z], noise[miss], r2[:, None],
-                                           u2[:, None], theta[act[miss]])
-                a2 = g2[:, :, 0] / norms[act[miss]]
-                ok2 = _passes(st2[:, 0], a2, norms[act[miss]], noise[miss], eta[act[miss]])
-                j2 = miss[ok2]
-                rk[j2], uk[j2], ak[j2] = r2[ok2], u2[ok2], a2[ok2]
-                if warm:
-                    sh0[j2] = 0.0
-                hit[j2] = True
+                look(miss, 1.0 / (noise[miss] * norms[act[miss]]))
             # Last, each system's own peak: a part's threshold is for that part's maximum over
             # the search (search_threshold), which need not be where the combined statistic
             # peaks. The search maximises a bi-static residual over the offsets the pose allows,
@@ -1222,20 +1229,7 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
                     break
                 one = np.zeros((alone.size, n_sys))
                 one[:, s] = 1.0 / norms[act[alone], s]
-                i_r3, i_t3 = _statistic_peaks([z[alone] for z in res_z], one, maps, grid, windows[act[alone]], folds,
-                                              rows=at[act[alone]])
-                r3, u3 = _to_params(i_r3[:, 0], i_t3[:, 0], folds * m_tau, m_theta, dr_m)  # the nearest window
-                r3 = np.maximum(r3, _MIN_RANGE_M)
-                st3, g3 = _candidate_stats(cur.take(alone), [z[alone] for z in res_z], noise[alone], r3[:, None],
-                                           u3[:, None], theta[act[alone]])
-                a3 = g3[:, :, 0] / norms[act[alone]]
-                ok3 = _passes(st3[:, 0], a3, norms[act[alone]], noise[alone], eta[act[alone]])
-                j3 = alone[ok3]
-                rk[j3], uk[j3], ak[j3] = r3[ok3], u3[ok3], a3[ok3]
-                if warm:
-                    sh0[j3] = 0.0
-                hit[j3] = True
-                alone = alone[~ok3]
+                alone = alone[~look(alone, one)]
             if not hit.all():
                 last_fit(act[~hit], k, noise[~hit])
                 keep = np.flatnonzero(hit)
