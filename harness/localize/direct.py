@@ -720,8 +720,10 @@ def search_threshold(pfa, spectra, q, df, *, num_antennas: int, grid: tuple[int,
     (noise variance 1 and 100; nominal 200, 95 % interval [173, 228]), 16 and 16 at 1e-3
     (nominal 20, [12, 29]). The combined test is the
     conservative one (0.75x its share): the grid misses some of its continuous peaks (a 4x
-    finer grid finds 13 % more), and its EC density, exact for components with one metric,
-    over-counts the rest.
+    finer grid finds 13 % more), and where the bi-static field is elongated in range (the
+    path grows slowly with range between the radar and a cooperator ahead) its exceedances
+    come in clumps that the expected EC counts one by one: the EC density itself is exact
+    for mixed metrics to 0.2-3 % (README, "Pfa").
     """
     n_sys = len(spectra)
     # The curvatures depend on the frame's geometry and codes only: frames that share both (a
