@@ -373,6 +373,19 @@ def test_a_target_near_endfire_is_placed_on_its_own_side(angle_deg):
     assert (est.count - near).mean() <= 0.1  # no mirror-side estimate beside it
 
 
+def _replay_frame(name):
+    """A real frame saved from ``harness run`` (``tests/data/<name>``) through the default joint
+    estimator as the run calls it (CFAR at 1e-3, the pose it was drawn with, 150 m of echoes):
+    the file's arrays and the estimates."""
+    d = np.load(Path(__file__).with_name("data") / name)
+    pose = PoseUncertainty(position_std_m=float(d["position_std_m"]), heading_std_rad=float(d["heading_std_rad"]),
+                           clock_std_s=float(d["clock_std_s"]))
+    est = direct_estimate([d["y_mono"][None], d["y_bi"][None]], [d["code_mono"], d["code_bi"]], bandwidth_hz=150e6,
+                          radar_xy=d["radar_xy"], coop_xy=d["coop_xy"], broadside_rad=float(d["broadside_rad"]),
+                          detection="cfar", pfa=1e-3, max_targets=40, pose=pose, search_range_m=150.0)
+    return d, est
+
+
 def test_a_real_frame_whose_bistatic_residual_owns_the_search_finds_every_target():
     # One frame of game/kuehne (eclipse-sumo), 170 deg field of view, seed 3, t = 97.5 s, ego
     # 7: a car 7.8 m ahead (36 / 44 dB per sample) and eight along a cross street 18-45 m
@@ -383,12 +396,7 @@ def test_a_real_frame_whose_bistatic_residual_owns_the_search_finds_every_target
     # weighted as the tests are (each system by its residual noise), before a frame stops,
     # finds them all. Tolerance: 0.5 m is twice the largest CRB of the nine (0.26 m; 0.10-0.22 m
     # for the other eight).
-    d = np.load(Path(__file__).with_name("data") / "kuehne_frame.npz")
-    pose = PoseUncertainty(position_std_m=float(d["position_std_m"]), heading_std_rad=float(d["heading_std_rad"]),
-                           clock_std_s=float(d["clock_std_s"]))
-    est = direct_estimate([d["y_mono"][None], d["y_bi"][None]], [d["code_mono"], d["code_bi"]], bandwidth_hz=150e6,
-                          radar_xy=d["radar_xy"], coop_xy=d["coop_xy"], broadside_rad=float(d["broadside_rad"]),
-                          detection="cfar", pfa=1e-3, max_targets=40, pose=pose, search_range_m=150.0)
+    d, est = _replay_frame("kuehne_frame.npz")
     dist = np.nan_to_num(np.linalg.norm(est.xy_m[0][None] - d["targets_xy"][:, None], axis=-1), nan=np.inf)
     assert dist.min(1).max() < 0.5, dist.min(1)
 
@@ -402,12 +410,7 @@ def test_a_real_frame_whose_search_a_bistatic_leftover_owns_finds_the_radars_tar
     # part 6.6 against a threshold of 16.5), and the frame stopped with 2 of the 7 cars, which
     # the radar alone detects. Each system's own peak is tested before a frame stops.
     # Tolerance: 0.5 m in the radar frame, 5x the largest relative CRB of the seven (0.10 m).
-    d = np.load(Path(__file__).with_name("data") / "rush_hour_stop_frame.npz")
-    pose = PoseUncertainty(position_std_m=float(d["position_std_m"]), heading_std_rad=float(d["heading_std_rad"]),
-                           clock_std_s=float(d["clock_std_s"]))
-    est = direct_estimate([d["y_mono"][None], d["y_bi"][None]], [d["code_mono"], d["code_bi"]], bandwidth_hz=150e6,
-                          radar_xy=d["radar_xy"], coop_xy=d["coop_xy"], broadside_rad=float(d["broadside_rad"]),
-                          detection="cfar", pfa=1e-3, max_targets=40, pose=pose, search_range_m=150.0)
+    d, est = _replay_frame("rush_hour_stop_frame.npz")
     local = np.stack([est.range_m[0] * np.cos(est.doa_rad[0]), est.range_m[0] * np.sin(est.doa_rad[0])], -1)
     dist = np.nan_to_num(np.linalg.norm(local[None] - d["targets_local"][:, None], axis=-1), nan=np.inf)
     assert dist.min(1).max() < 0.5, dist.min(1)

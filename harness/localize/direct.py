@@ -1193,12 +1193,11 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
             def look(idx, scales):
                 """Test the nearest window's peak of the search weighted by ``scales`` in frames
                 ``idx`` (of ``act``), taking it where it passes; returns which passed."""
-                i_r2, i_t2 = _statistic_peaks([z[idx] for z in res_z], scales, maps, grid, windows[act[idx]], folds,
-                                              rows=at[act[idx]])
+                z_idx = [z[idx] for z in res_z]
+                i_r2, i_t2 = _statistic_peaks(z_idx, scales, maps, grid, windows[act[idx]], folds, rows=at[act[idx]])
                 r2, u2 = _to_params(i_r2[:, 0], i_t2[:, 0], folds * m_tau, m_theta, dr_m)
                 r2 = np.maximum(r2, _MIN_RANGE_M)
-                st2, g2 = _candidate_stats(cur.take(idx), [z[idx] for z in res_z], noise[idx], r2[:, None],
-                                           u2[:, None], theta[act[idx]])
+                st2, g2 = _candidate_stats(cur.take(idx), z_idx, noise[idx], r2[:, None], u2[:, None], theta[act[idx]])
                 a2 = g2[:, :, 0] / norms[act[idx]]
                 ok = _passes(st2[:, 0], a2, norms[act[idx]], noise[idx], eta[act[idx]])
                 j2 = idx[ok]
