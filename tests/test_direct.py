@@ -244,7 +244,7 @@ def test_pose_aware_fit_reaches_the_hybrid_bound():
 def test_cfar_noise_only_frames_rarely_detect(noise_scale):
     # The stopping rule (search_threshold: S + 2 tests at the refined candidate, EC thresholds
     # over the position search, their overlap taken out of the union) was measured at
-    # 0.81-0.9x pfa on 2 x 20,000 frames at pfa 1e-2 (S = 1); before the candidates were refined
+    # 0.89-0.95x pfa on 2 x 20,000 frames at pfa 1e-2 (S = 1); before the candidates were refined
     # and the overlap counted it was 0.44-0.59x. Asserted: inside the 95 % binomial interval
     # of pfa on 3,000 frames (fixed seed); a threshold 2x too high falls below it. The
     # statistic is homogeneous of degree 0 in the data: scaling the noise changes no count.
@@ -477,3 +477,38 @@ def test_each_systems_search_curvature_is_its_field_over_the_searched_ranges():
     np.testing.assert_allclose(own[0, 1, 2], share * torus[1], rtol=0.02)
     # the combined field is rougher than either of its parts
     assert max(own[0, :, 2]) < comb[0, 2]
+
+
+@pytest.mark.parametrize("folds", [1, 2])
+def test_the_searchs_highest_peaks_are_its_local_maxima_highest_first(folds):
+    # Before a frame stops it tests the nearest window's highest local maxima, not only the
+    # grid's maximum (the thresholds are for the continuous maximum, whose peak the grid can
+    # sample low). Checked on the grid itself (the radar's field alone, whose grid is its
+    # delay/angle FFT): the first is the plain search's peak, all lie in the nearest window,
+    # each is a local maximum, and they come highest first.
+    from harness.localize.direct import _bi_cell_maps, _statistic_peaks
+    from harness.localize.estimate import angle_dft, grid_fft
+    from harness.radar.waveform import SPEED_OF_LIGHT_M_S
+
+    rng = np.random.default_rng(5)
+    F, (m_tau, m_theta), top = 8, (64, 32), 5
+    zs = [(rng.standard_normal((F, N, L)) + 1j * rng.standard_normal((F, N, L))).astype(np.complex64)
+          for _ in range(2)]
+    df = np.array([BW / L, BW / L])
+    dr_m = SPEED_OF_LIGHT_M_S / (2.0 * df[0] * m_tau)
+    maps = _bi_cell_maps(np.tile([[[30.0, 0.0]]], (F, 1, 1)), df, (m_tau, m_theta), dr_m, folds)
+    scales = np.array([[1.0, 0.0]] * F)
+    r1, t1 = _statistic_peaks(zs, scales, maps, (m_tau, m_theta), folds=folds)
+    rt, tt = _statistic_peaks(zs, scales, maps, (m_tau, m_theta), folds=folds, top=top)
+    assert rt.shape == tt.shape == (F, top)
+    np.testing.assert_allclose(rt[:, 0], r1[:, 0])
+    np.testing.assert_allclose(tt[:, 0], t1[:, 0])
+    assert np.all(rt < m_tau + 0.5), rt.max()
+    pw = np.abs(grid_fft(zs[0], m_tau, angle_dft(N, m_theta))) ** 2  # (F, M_theta, M_tau), FFT bins
+    field = pw[:, :, (-np.arange(m_tau)) % m_tau]  # range cell j is FFT bin -j
+    ir, it = np.rint(rt).astype(int) % m_tau, np.rint(tt).astype(int) % m_theta
+    at = field[np.arange(F)[:, None], it, ir]
+    assert np.all(np.diff(at, axis=1) < 0), at
+    for d_t, d_r in ((1, 0), (-1, 0), (0, 1), (0, -1)):
+        nb_r = np.clip(ir + d_r, 0, m_tau - 1)
+        assert np.all(at >= field[np.arange(F)[:, None], (it + d_t) % m_theta, nb_r])

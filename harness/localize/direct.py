@@ -527,7 +527,8 @@ def _max_along_delay(pw, m_tau, windows, *, with_shift: bool = False):
     return out.reshape(pw.shape)
 
 
-def _statistic_peaks(zs, scales, maps, grid, windows=None, folds: int = 1, *, rows=None, with_shift: bool = False):
+def _statistic_peaks(zs, scales, maps, grid, windows=None, folds: int = 1, *, rows=None, with_shift: bool = False,
+                     top: int = 0):
     """Peak of the combined statistic T(r, u) per frame, with sub-cell offsets.
 
     ``zs`` de-spread residuals per system (F, N, L_s); ``scales`` (F, S + 1) the weight of
@@ -542,7 +543,8 @@ def _statistic_peaks(zs, scales, maps, grid, windows=None, folds: int = 1, *, ro
     that many cells either side (the likelihood ratio maximised over the unknown offset).
     Returns the peak of each fold (its range and angle cells, offsets included), (F, folds)
     each: the grid's interpolation errors are larger than what tells a folded echo's aliases
-    apart, so the caller compares them exactly (:func:`_pick_fold`).
+    apart, so the caller compares them exactly (:func:`_pick_fold`). With ``top`` > 0, the
+    ``top`` highest local maxima of the nearest window instead, highest first, (F, top) each.
     """
     F = zs[0].shape[0]
     m_tau, m_theta = grid
@@ -550,8 +552,9 @@ def _statistic_peaks(zs, scales, maps, grid, windows=None, folds: int = 1, *, ro
     chunk = max(1, GRID_CELLS // (m_r * m_theta))
     # per frame and fold: the peak's cells and |T|^2 there and at its four neighbours, whose
     # sub-cell offsets are taken for the whole block at once after the search
-    peak_t, peak_r = np.empty((F, folds), dtype=np.intp), np.empty((F, folds), dtype=np.intp)
-    vals = np.empty((F, folds, 5), dtype=np.float32)
+    width = top if top else folds
+    peak_t, peak_r = np.empty((F, width), dtype=np.intp), np.empty((F, width), dtype=np.intp)
+    vals = np.empty((F, width, 5), dtype=np.float32)
     out_s = np.zeros((F, folds, len(zs) - 1))  # each bi-static system's delay shift at the peak, cells
     # Only the scales' ratios place a peak: relative to each frame's largest, so that weights
     # decades apart stay inside single precision (the data are at unit RMS, direct_estimate).
@@ -589,21 +592,33 @@ def _statistic_peaks(zs, scales, maps, grid, windows=None, folds: int = 1, *, ro
             p_lo = np.take(flat_pw, lo + frame)
             total += p_lo + w * (np.take(flat_pw, hi + frame) - p_lo)
         # each fold's peak: the first maximum in (angle, range) order, as one argmax would find it
-        by_fold = total.reshape(n, m_theta, folds, m_tau)
-        in_row = np.argmax(by_fold, axis=3)  # (n, M_theta, folds)
-        it = np.argmax(np.take_along_axis(by_fold, in_row[..., None], axis=3)[..., 0], axis=1)  # (n, folds)
-        ir = np.take_along_axis(in_row, it[:, None, :], axis=1)[:, 0] + np.arange(folds) * m_tau
-        flat = it * m_r + ir
+        if top:
+            g = total.reshape(n, m_theta, m_r)
+            up, down = np.roll(g, 1, axis=1), np.roll(g, -1, axis=1)
+            peak = (g >= up) & (g > down)
+            peak[:, :, 1:] &= g[:, :, 1:] >= g[:, :, :-1]
+            peak[:, :, :-1] &= g[:, :, :-1] > g[:, :, 1:]
+            peak[:, :, m_tau:] = False
+            cand = np.where(peak, g, -np.inf).reshape(n, -1)
+            flat = np.argpartition(-cand, top - 1, axis=1)[:, :top]
+            flat = np.take_along_axis(flat, np.argsort(-np.take_along_axis(cand, flat, 1), axis=1), 1)
+            it, ir = flat // m_r, flat % m_r
+        else:
+            by_fold = total.reshape(n, m_theta, folds, m_tau)
+            in_row = np.argmax(by_fold, axis=3)  # (n, M_theta, folds)
+            it = np.argmax(np.take_along_axis(by_fold, in_row[..., None], axis=3)[..., 0], axis=1)  # (n, folds)
+            ir = np.take_along_axis(in_row, it[:, None, :], axis=1)[:, 0] + np.arange(folds) * m_tau
+            flat = it * m_r + ir
         nb = np.stack([flat, ((it - 1) % m_theta) * m_r + ir, ((it + 1) % m_theta) * m_r + ir,
                        it * m_r + np.maximum(ir - 1, 0), it * m_r + np.minimum(ir + 1, m_r - 1)], axis=2)
-        vals[sl] = np.take_along_axis(total, nb.reshape(n, -1), axis=1).reshape(n, folds, 5)
+        vals[sl] = np.take_along_axis(total, nb.reshape(n, -1), axis=1).reshape(n, width, 5)
         peak_t[sl], peak_r[sl] = it, ir
         for s, sh in enumerate(shifts):  # at the bi-static cell below the peak's polar cell
             lo = maps[s][0][rs[:, None], flat]
             out_s[sl, :, s] = sh[np.arange(n)[:, None], lo]
     d_t, d_r = _peak_offsets(np.sqrt(vals.reshape(-1, 5).astype(float)))
-    out_r = peak_r + d_r.reshape(F, folds)
-    out_t = peak_t + d_t.reshape(F, folds)
+    out_r = peak_r + d_r.reshape(F, width)
+    out_t = peak_t + d_t.reshape(F, width)
     if with_shift:
         return out_r, out_t, out_s
     return out_r, out_t
@@ -716,11 +731,12 @@ def search_threshold(pfa, spectra, q, df, *, num_antennas: int, grid: tuple[int,
     (:func:`_overlap`).
 
     Measured (``harness localize``, S = 1, 20,000 noise-only frames per file, each system's
-    own peak tested before a frame stops): frames with a detection 182 and 172 at pfa 1e-2
-    (noise variance 1 and 100; nominal 200, 95 % interval [173, 228]), 16 and 16 at 1e-3
-    (nominal 20, [12, 29]). The combined test is the
-    conservative one (0.75x its share): the grid misses some of its continuous peaks (a 4x
-    finer grid finds 13 % more), and where the bi-static field is elongated in range (the
+    own peak and the nearest window's four highest peaks tested before a frame stops):
+    frames with a detection 189 and 178 at pfa 1e-2 (noise variance 1 and 100; nominal 200,
+    95 % interval [173, 228]), 17 and 16 at 1e-3 (nominal 20, [12, 29]). The combined test
+    is the conservative one: the grid samples some of its continuous peaks low (testing
+    the four highest peaks, not the grid's maximum alone, took back most of what a 4x finer
+    grid finds), and where the bi-static field is elongated in range (the
     path grows slowly with range between the radar and a cooperator ahead) its exceedances
     come in clumps that the expected EC counts one by one: the EC density itself is exact
     for mixed metrics to 0.2-3 % (README, "Pfa").
@@ -1010,6 +1026,11 @@ def _refined_tests(cur, res_z, res, idx, noise, norms, theta, r, u, g0, eta):
 #: same 171 frames (refinement raised the statistic by 1.4 % at the median).
 _REFINE_FROM = 0.7
 
+#: Local maxima of the search's nearest window looked at before a frame stops (:func:`_block`).
+#: Noise-only frames (S = 1, cooperator at (30, 0) m, 40,000 frames at pfa 1e-2, nominal
+#: 400): frames with a detection 325 with the search's peak alone, 343 with 4, 344 with 16.
+_TOP_PEAKS = 4
+
 
 def _near(stat, amp, norms, noise, eta):
     """Whether a candidate's statistic or a system's part reaches :data:`_REFINE_FROM` of its threshold, (n,)."""
@@ -1231,6 +1252,42 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
                 one = np.zeros((alone.size, n_sys))
                 one[:, s] = 1.0 / norms[act[alone], s]
                 alone = alone[~look(alone, one)]
+            # Then the nearest window's highest peaks under the tests' weights, each refined
+            # where it comes near a threshold: the thresholds are for the continuous maximum,
+            # and where the grid samples that maximum's peak low, another peak owns the grid's
+            # maximum (the combined test fired at 0.75x its share).
+            rest = np.flatnonzero(~hit)
+            if rest.size and _TOP_PEAKS > 1:
+                z_idx = [z[rest] for z in res_z]
+                n_r = norms[act[rest]]
+                i_r3, i_t3 = _statistic_peaks(z_idx, 1.0 / (noise[rest] * n_r), maps, grid, windows[act[rest]], folds,
+                                              rows=at[act[rest]], top=_TOP_PEAKS)
+                r3, u3 = _to_params(i_r3, i_t3, folds * m_tau, m_theta, dr_m)
+                r3 = np.maximum(r3, _MIN_RANGE_M)
+                st3, g3 = _candidate_stats(cur.take(rest), z_idx, noise[rest], r3, u3, theta[act[rest]])
+                open_ = np.ones(rest.size, dtype=bool)
+                for c in range(_TOP_PEAKS):  # highest first
+                    a3 = g3[:, :, c] / n_r
+                    ok = open_ & _passes(st3[:, c], a3, n_r, noise[rest], eta[act[rest]])
+                    nr = np.flatnonzero(open_ & ~ok & _near(st3[:, c], a3, n_r, noise[rest], eta[act[rest]]))
+                    j3 = rest[ok]
+                    rk[j3], uk[j3], stat[j3], ak[j3] = r3[ok, c], u3[ok, c], st3[ok, c], a3[ok]
+                    hit[j3] = True
+                    if warm:
+                        sh0[j3] = 0.0
+                    open_ &= ~ok
+                    if nr.size:
+                        jn = rest[nr]
+                        r_n, u_n, st_n, a_n, ok_n = _refined_tests(cur, res_z, res, jn, noise, n_r[nr], theta[act[jn]],
+                                                                  r3[nr, c], u3[nr, c], a3[nr] * n_r[nr], eta[act[jn]])
+                        j4 = jn[ok_n]
+                        rk[j4], uk[j4], stat[j4], ak[j4] = r_n[ok_n], u_n[ok_n], st_n[ok_n], a_n[ok_n]
+                        hit[j4] = True
+                        if warm:
+                            sh0[j4] = 0.0
+                        open_[nr[ok_n]] = False
+                    if not open_.any():
+                        break
             if not hit.all():
                 last_fit(act[~hit], k, noise[~hit])
                 keep = np.flatnonzero(hit)
