@@ -512,3 +512,29 @@ def test_the_searchs_highest_peaks_are_its_local_maxima_highest_first(folds):
     for d_t, d_r in ((1, 0), (-1, 0), (0, 1), (0, -1)):
         nb_r = np.clip(ir + d_r, 0, m_tau - 1)
         assert np.all(at >= field[np.arange(F)[:, None], (it + d_t) % m_theta, nb_r])
+
+
+def test_searches_that_share_their_transforms_find_what_each_finds_alone():
+    # Before a frame stops, its residuals are searched under several weightings in one call
+    # (the transforms computed once, each weighting applied after the pose's delay windows):
+    # every search must find exactly what it finds alone, peaks and sub-cell offsets.
+    from harness.localize.direct import _bi_cell_maps, _statistic_peaks
+    from harness.radar.waveform import SPEED_OF_LIGHT_M_S
+
+    rng = np.random.default_rng(8)
+    F, grid, folds = 12, (64, 32), 2
+    zs = [(rng.standard_normal((F, N, L)) + 1j * rng.standard_normal((F, N, L))).astype(np.complex64)
+          for _ in range(3)]
+    df = np.array([BW / L] * 3)
+    dr_m = SPEED_OF_LIGHT_M_S / (2.0 * df[0] * grid[0])
+    q = np.tile([[[30.0, 0.0], [-10.0, 20.0]]], (F, 1, 1))
+    maps = _bi_cell_maps(q, df, grid, dr_m, folds)
+    windows = rng.integers(0, 3, size=(F, 2))
+    looks = [rng.random((F, 3)) + 0.1, np.tile([1.0, 0.0, 0.0], (F, 1)), np.tile([0.0, 0.0, 2.0], (F, 1)),
+             rng.random((F, 3)) * [1.0, 10.0, 0.1]]
+    tops = [0, 0, 3, 4]
+    together = _statistic_peaks(zs, np.stack(looks, axis=1), maps, grid, windows, folds, top=tops)
+    for v, (sc, top) in enumerate(zip(looks, tops)):
+        alone = _statistic_peaks(zs, sc, maps, grid, windows, folds, top=top)
+        for a, b in zip(alone, together[v]):
+            np.testing.assert_array_equal(a, b)

@@ -528,7 +528,7 @@ def _max_along_delay(pw, m_tau, windows, *, with_shift: bool = False):
 
 
 def _statistic_peaks(zs, scales, maps, grid, windows=None, folds: int = 1, *, rows=None, with_shift: bool = False,
-                     top: int = 0):
+                     top=0):
     """Peak of the combined statistic T(r, u) per frame, with sub-cell offsets.
 
     ``zs`` de-spread residuals per system (F, N, L_s); ``scales`` (F, S + 1) the weight of
@@ -545,83 +545,115 @@ def _statistic_peaks(zs, scales, maps, grid, windows=None, folds: int = 1, *, ro
     each: the grid's interpolation errors are larger than what tells a folded echo's aliases
     apart, so the caller compares them exactly (:func:`_pick_fold`). With ``top`` > 0, the
     ``top`` highest local maxima of the nearest window instead, highest first, (F, top) each.
+
+    Several searches of the same residuals (W weightings, ``scales`` (F, W, S + 1), ``top``
+    one per weighting) share each system's transforms: a list of W such pairs is returned.
     """
     F = zs[0].shape[0]
     m_tau, m_theta = grid
     m_r = folds * m_tau
     chunk = max(1, GRID_CELLS // (m_r * m_theta))
+    many = np.ndim(scales) == 3
+    scales = np.asarray(scales, dtype=float).reshape(F, -1, len(zs))
+    n_look = scales.shape[1]
+    tops = list(top) if many and np.ndim(top) else [int(top)] * n_look
+    if with_shift and (many or top):
+        raise ValueError("with_shift is for one search of the folds' peaks")
     # per frame and fold: the peak's cells and |T|^2 there and at its four neighbours, whose
     # sub-cell offsets are taken for the whole block at once after the search
-    width = top if top else folds
-    peak_t, peak_r = np.empty((F, width), dtype=np.intp), np.empty((F, width), dtype=np.intp)
-    vals = np.empty((F, width, 5), dtype=np.float32)
+    widths = [t if t else folds for t in tops]
+    peak_t = [np.empty((F, w), dtype=np.intp) for w in widths]
+    peak_r = [np.empty((F, w), dtype=np.intp) for w in widths]
+    vals = [np.empty((F, w, 5), dtype=np.float32) for w in widths]
     out_s = np.zeros((F, folds, len(zs) - 1))  # each bi-static system's delay shift at the peak, cells
     # Only the scales' ratios place a peak: relative to each frame's largest, so that weights
     # decades apart stay inside single precision (the data are at unit RMS, direct_estimate).
-    scales = (scales / np.max(scales, axis=1, keepdims=True)).astype(np.float32)
+    scales = (scales / np.max(scales, axis=2, keepdims=True)).astype(np.float32)
+    used = np.any(scales != 0, axis=(0, 1))  # systems some search weighs
     rows = np.arange(F) if rows is None else np.asarray(rows)
     dft = angle_dft(zs[0].shape[1], m_theta)
     for s0 in range(0, F, chunk):
         sl = slice(s0, min(F, s0 + chunk))
         n = sl.stop - sl.start
         rs = rows[sl]
-        total = None
-        shifts = []
+        frame = (np.arange(n, dtype=np.int32) * np.int32(m_theta * m_tau))[:, None]  # maps are per frame
+        gathers = {}  # each bi-static system's cell map of these frames, read once
+        powers, shifts = [], []
         for s, z in enumerate(zs):
+            if not used[s]:
+                powers.append(None)
+                continue
             g = grid_fft(z[sl], m_tau, dft).reshape(n, -1)
             pw = g.real**2 + g.imag**2
-            pw *= scales[sl, s, None]
+            if n_look == 1:  # one search: weighted in place (a positive weight commutes with the maximum)
+                pw *= scales[sl, 0, s, None]
             if s > 0 and windows is not None:
                 if with_shift:
                     pw, sh = _max_along_delay(pw, m_tau, windows[sl, s - 1], with_shift=True)
                     shifts.append(sh)
                 else:
                     pw = _max_along_delay(pw, m_tau, windows[sl, s - 1])
-            if s == 0:
-                # range cell j is mono-static delay cell nu = j / M: FFT bin (M - j) mod M
-                # (CONVENTIONS.md), the same in every fold: the bins reversed but bin 0
-                mono = pw.reshape(n, m_theta, 1, m_tau)
-                total = np.empty((n, m_theta, folds, m_tau), dtype=np.float32)
-                total[..., 0] = mono[..., 0]
-                total[..., 1:] = mono[..., :0:-1]
-                total = total.reshape(n, -1)
-                continue
-            lo, hi, w = (x[rs] for x in maps[s - 1])
-            flat_pw = pw.ravel()
-            frame = (np.arange(n, dtype=np.int32) * np.int32(pw.shape[1]))[:, None]  # maps are per frame
-            p_lo = np.take(flat_pw, lo + frame)
-            total += p_lo + w * (np.take(flat_pw, hi + frame) - p_lo)
-        # each fold's peak: the first maximum in (angle, range) order, as one argmax would find it
-        if top:
-            g = total.reshape(n, m_theta, m_r)
-            up, down = np.roll(g, 1, axis=1), np.roll(g, -1, axis=1)
-            peak = (g >= up) & (g > down)
-            peak[:, :, 1:] &= g[:, :, 1:] >= g[:, :, :-1]
-            peak[:, :, :-1] &= g[:, :, :-1] > g[:, :, 1:]
-            peak[:, :, m_tau:] = False
-            cand = np.where(peak, g, -np.inf).reshape(n, -1)
-            flat = np.argpartition(-cand, top - 1, axis=1)[:, :top]
-            flat = np.take_along_axis(flat, np.argsort(-np.take_along_axis(cand, flat, 1), axis=1), 1)
-            it, ir = flat // m_r, flat % m_r
-        else:
-            by_fold = total.reshape(n, m_theta, folds, m_tau)
-            in_row = np.argmax(by_fold, axis=3)  # (n, M_theta, folds)
-            it = np.argmax(np.take_along_axis(by_fold, in_row[..., None], axis=3)[..., 0], axis=1)  # (n, folds)
-            ir = np.take_along_axis(in_row, it[:, None, :], axis=1)[:, 0] + np.arange(folds) * m_tau
-            flat = it * m_r + ir
-        nb = np.stack([flat, ((it - 1) % m_theta) * m_r + ir, ((it + 1) % m_theta) * m_r + ir,
-                       it * m_r + np.maximum(ir - 1, 0), it * m_r + np.minimum(ir + 1, m_r - 1)], axis=2)
-        vals[sl] = np.take_along_axis(total, nb.reshape(n, -1), axis=1).reshape(n, width, 5)
-        peak_t[sl], peak_r[sl] = it, ir
+            powers.append(pw)
+        for v in range(n_look):
+            total = None
+            for s, pw in enumerate(powers):
+                if pw is None or not np.any(scales[sl, v, s]):
+                    continue
+                if n_look > 1:
+                    pw = pw * scales[sl, v, s, None]
+                if s == 0:
+                    # range cell j is mono-static delay cell nu = j / M: FFT bin (M - j) mod M
+                    # (CONVENTIONS.md), the same in every fold: the bins reversed but bin 0
+                    mono = pw.reshape(n, m_theta, 1, m_tau)
+                    total = np.empty((n, m_theta, folds, m_tau), dtype=np.float32)
+                    total[..., 0] = mono[..., 0]
+                    total[..., 1:] = mono[..., :0:-1]
+                    total = total.reshape(n, -1)
+                    continue
+                if s not in gathers:
+                    gathers[s] = tuple(x[rs] for x in maps[s - 1])
+                lo, hi, w = gathers[s]
+                flat_pw = pw.ravel()
+                p_lo = np.take(flat_pw, lo + frame)
+                part = p_lo + w * (np.take(flat_pw, hi + frame) - p_lo)
+                if total is None:
+                    total = part
+                else:
+                    total += part
+            if total is None:
+                total = np.zeros((n, m_theta * m_r), dtype=np.float32)
+            if tops[v]:
+                g = total.reshape(n, m_theta, m_r)
+                up, down = np.roll(g, 1, axis=1), np.roll(g, -1, axis=1)
+                peak = (g >= up) & (g > down)
+                peak[:, :, 1:] &= g[:, :, 1:] >= g[:, :, :-1]
+                peak[:, :, :-1] &= g[:, :, :-1] > g[:, :, 1:]
+                peak[:, :, m_tau:] = False
+                cand = np.where(peak, g, -np.inf).reshape(n, -1)
+                flat = np.argpartition(-cand, tops[v] - 1, axis=1)[:, : tops[v]]
+                flat = np.take_along_axis(flat, np.argsort(-np.take_along_axis(cand, flat, 1), axis=1), 1)
+                it, ir = flat // m_r, flat % m_r
+            else:
+                # each fold's peak: the first maximum in (angle, range) order, as one argmax would find it
+                by_fold = total.reshape(n, m_theta, folds, m_tau)
+                in_row = np.argmax(by_fold, axis=3)  # (n, M_theta, folds)
+                it = np.argmax(np.take_along_axis(by_fold, in_row[..., None], axis=3)[..., 0], axis=1)  # (n, folds)
+                ir = np.take_along_axis(in_row, it[:, None, :], axis=1)[:, 0] + np.arange(folds) * m_tau
+                flat = it * m_r + ir
+            nb = np.stack([flat, ((it - 1) % m_theta) * m_r + ir, ((it + 1) % m_theta) * m_r + ir,
+                           it * m_r + np.maximum(ir - 1, 0), it * m_r + np.minimum(ir + 1, m_r - 1)], axis=2)
+            vals[v][sl] = np.take_along_axis(total, nb.reshape(n, -1), axis=1).reshape(n, widths[v], 5)
+            peak_t[v][sl], peak_r[v][sl] = it, ir
         for s, sh in enumerate(shifts):  # at the bi-static cell below the peak's polar cell
             lo = maps[s][0][rs[:, None], flat]
             out_s[sl, :, s] = sh[np.arange(n)[:, None], lo]
-    d_t, d_r = _peak_offsets(np.sqrt(vals.reshape(-1, 5).astype(float)))
-    out_r = peak_r + d_r.reshape(F, width)
-    out_t = peak_t + d_t.reshape(F, width)
+    out = []
+    for v in range(n_look):
+        d_t, d_r = _peak_offsets(np.sqrt(vals[v].reshape(-1, 5).astype(float)))
+        out.append((peak_r[v] + d_r.reshape(F, widths[v]), peak_t[v] + d_t.reshape(F, widths[v])))
     if with_shift:
-        return out_r, out_t, out_s
-    return out_r, out_t
+        return out[0] + (out_s,)
+    return out if many else out[0]
 
 
 def search_lkc(spectra, q, df, *, num_antennas: int, folds: int = 1, cells: tuple[int, int] = (64, 32),
@@ -1211,14 +1243,25 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
                 rk[j_n], uk[j_n], stat[j_n], ak[j_n] = r_n[ok_n], u_n[ok_n], st_n[ok_n], a_n[ok_n]
                 hit[j_n] = True
 
-            def look(idx, scales):
-                """Test the nearest window's peak of the search weighted by ``scales`` in frames
-                ``idx`` (of ``act``), taking it where it passes; returns which passed."""
-                z_idx = [z[idx] for z in res_z]
-                i_r2, i_t2 = _statistic_peaks(z_idx, scales, maps, grid, windows[act[idx]], folds, rows=at[act[idx]])
-                r2, u2 = _to_params(i_r2[:, 0], i_t2[:, 0], folds * m_tau, m_theta, dr_m)
+            # Before a frame stops, its residuals are searched again under other weights (below,
+            # in this order): the searches share each system's transforms.
+            pend = np.flatnonzero(~hit)
+            if pend.size:
+                n_p = norms[act[pend]]
+                tests_w = 1.0 / (noise[pend] * n_p)  # each system by its residual's noise, as the tests are
+                own_w = [np.where(np.arange(n_sys) == s, 1.0 / n_p, 0.0) for s in range(n_sys)] if n_sys > 1 else []
+                found = _statistic_peaks([z[pend] for z in res_z], np.stack([tests_w] + own_w + [tests_w], axis=1),
+                                         maps, grid, windows[act[pend]], folds, rows=at[act[pend]],
+                                         top=[0] * (1 + len(own_w)) + [_TOP_PEAKS])
+
+            def look(idx, v):
+                """Test the nearest window's peak of search ``v`` (of ``found``) in frames ``idx`` (of
+                ``act``), taking it where it passes; returns which passed."""
+                at_p = np.searchsorted(pend, idx)
+                r2, u2 = _to_params(found[v][0][at_p, 0], found[v][1][at_p, 0], folds * m_tau, m_theta, dr_m)
                 r2 = np.maximum(r2, _MIN_RANGE_M)
-                st2, g2 = _candidate_stats(cur.take(idx), z_idx, noise[idx], r2[:, None], u2[:, None], theta[act[idx]])
+                st2, g2 = _candidate_stats(cur.take(idx), [z[idx] for z in res_z], noise[idx], r2[:, None], u2[:, None],
+                                           theta[act[idx]])
                 a2 = g2[:, :, 0] / norms[act[idx]]
                 ok = _passes(st2[:, 0], a2, norms[act[idx]], noise[idx], eta[act[idx]])
                 j2 = idx[ok]
@@ -1228,17 +1271,17 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
                 hit[j2] = True
                 return ok
 
-            # Before a frame stops, a second look with the search weighted as the tests are (each
-            # system by its residual's noise): under the first-guess weights a system whose
-            # residual still holds much power (a strong echo the fit has not yet calibrated) owns
-            # every peak of the search, and none passes the tests while the other system's targets
-            # do. The nearest window only, and only where the residuals weigh the systems 1.5x or
-            # more away from the search's weights (elsewhere it finds the first search's peak).
+            # First with the search weighted as the tests are (each system by its residual's
+            # noise): under the first-guess weights a system whose residual still holds much power
+            # (a strong echo the fit has not yet calibrated) owns every peak of the search, and
+            # none passes the tests while the other system's targets do. Only where the residuals
+            # weigh the systems 1.5x or more away from the search's weights (elsewhere it finds the
+            # first search's peak).
             rel = noise * cur.weights
             miss = np.flatnonzero(~hit & (np.ptp(np.log(rel), axis=1) > np.log(1.5)))
             if miss.size:
-                look(miss, 1.0 / (noise[miss] * norms[act[miss]]))
-            # Last, each system's own peak: a part's threshold is for that part's maximum over
+                look(miss, 0)
+            # Then each system's own peak: a part's threshold is for that part's maximum over
             # the search (search_threshold), which need not be where the combined statistic
             # peaks. The search maximises a bi-static residual over the offsets the pose allows,
             # so the leftover of an echo the calibration does not explain yet can own its peak
@@ -1249,20 +1292,17 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
             for s in range(n_sys):
                 if alone.size == 0:
                     break
-                one = np.zeros((alone.size, n_sys))
-                one[:, s] = 1.0 / norms[act[alone], s]
-                alone = alone[~look(alone, one)]
-            # Then the nearest window's highest peaks under the tests' weights, each refined
+                alone = alone[~look(alone, 1 + s)]
+            # Last, the nearest window's highest peaks under the tests' weights, each refined
             # where it comes near a threshold: the thresholds are for the continuous maximum,
             # and where the grid samples that maximum's peak low, another peak owns the grid's
             # maximum (the combined test fired at 0.75x its share).
             rest = np.flatnonzero(~hit)
-            if rest.size and _TOP_PEAKS > 1:
+            if rest.size:
                 z_idx = [z[rest] for z in res_z]
                 n_r = norms[act[rest]]
-                i_r3, i_t3 = _statistic_peaks(z_idx, 1.0 / (noise[rest] * n_r), maps, grid, windows[act[rest]], folds,
-                                              rows=at[act[rest]], top=_TOP_PEAKS)
-                r3, u3 = _to_params(i_r3, i_t3, folds * m_tau, m_theta, dr_m)
+                at_p = np.searchsorted(pend, rest)
+                r3, u3 = _to_params(found[-1][0][at_p], found[-1][1][at_p], folds * m_tau, m_theta, dr_m)
                 r3 = np.maximum(r3, _MIN_RANGE_M)
                 st3, g3 = _candidate_stats(cur.take(rest), z_idx, noise[rest], r3, u3, theta[act[rest]])
                 open_ = np.ones(rest.size, dtype=bool)
