@@ -584,7 +584,8 @@ def _statistic_peaks(zs, scales, maps, grid, windows=None, folds: int = 1, *, ro
                 powers.append(None)
                 continue
             g = grid_fft(z[sl], m_tau, dft).reshape(n, -1)
-            pw = g.real**2 + g.imag**2
+            pw = g.real**2
+            pw += g.imag**2
             if n_look == 1:  # one search: weighted in place (a positive weight commutes with the maximum)
                 pw *= scales[sl, 0, s, None]
             if s > 0 and windows is not None:
@@ -595,33 +596,42 @@ def _statistic_peaks(zs, scales, maps, grid, windows=None, folds: int = 1, *, ro
                     pw = _max_along_delay(pw, m_tau, windows[sl, s - 1])
             powers.append(pw)
         for v in range(n_look):
+            weighed = [pw is not None and bool(np.any(scales[sl, v, s])) for s, pw in enumerate(powers)]
+            mono = None
+            if weighed[0]:
+                # range cell j is mono-static delay cell nu = j / M: FFT bin (M - j) mod M
+                # (CONVENTIONS.md), the same in every fold: the bins reversed but bin 0
+                pw = powers[0] if n_look == 1 else powers[0] * scales[sl, v, 0, None]
+                mono = pw.reshape(n, m_theta, 1, m_tau)
             total = None
-            for s, pw in enumerate(powers):
-                if pw is None or not np.any(scales[sl, v, s]):
+            for s in range(1, len(zs)):
+                if not weighed[s]:
                     continue
-                if n_look > 1:
-                    pw = pw * scales[sl, v, s, None]
-                if s == 0:
-                    # range cell j is mono-static delay cell nu = j / M: FFT bin (M - j) mod M
-                    # (CONVENTIONS.md), the same in every fold: the bins reversed but bin 0
-                    mono = pw.reshape(n, m_theta, 1, m_tau)
-                    total = np.empty((n, m_theta, folds, m_tau), dtype=np.float32)
-                    total[..., 0] = mono[..., 0]
-                    total[..., 1:] = mono[..., :0:-1]
-                    total = total.reshape(n, -1)
-                    continue
-                if s not in gathers:
-                    gathers[s] = tuple(x[rs] for x in maps[s - 1])
+                pw = powers[s] if n_look == 1 else powers[s] * scales[sl, v, s, None]
+                if s not in gathers:  # flat indices into the chunk's grids
+                    lo, hi, w = (x[rs] for x in maps[s - 1])
+                    gathers[s] = (lo + frame, hi + frame, w)
                 lo, hi, w = gathers[s]
                 flat_pw = pw.ravel()
-                p_lo = np.take(flat_pw, lo + frame)
-                part = p_lo + w * (np.take(flat_pw, hi + frame) - p_lo)
-                if total is None:
-                    total = part
-                else:
+                p_lo = np.take(flat_pw, lo)
+                part = np.take(flat_pw, hi)
+                part -= p_lo
+                part *= w
+                part += p_lo
+                if total is not None:
                     total += part
+                    continue
+                total = part
+                if mono is not None:  # the sums in the order mono, then each bi-static system
+                    by = total.reshape(n, m_theta, folds, m_tau)
+                    by[..., 0] += mono[..., 0]
+                    by[..., 1:] += mono[..., :0:-1]
             if total is None:
-                total = np.zeros((n, m_theta * m_r), dtype=np.float32)
+                total = np.zeros((n, m_theta, folds, m_tau), dtype=np.float32)
+                if mono is not None:
+                    total[..., 0] = mono[..., 0]
+                    total[..., 1:] = mono[..., :0:-1]
+                total = total.reshape(n, -1)
             if tops[v]:
                 g = total.reshape(n, m_theta, m_r)
                 up, down = np.roll(g, 1, axis=1), np.roll(g, -1, axis=1)
