@@ -76,3 +76,17 @@ def test_gnn_keeps_the_consistent_pair_that_distance_breaks_up():
     loc = combine(er, ec, association="gnn", **kw)
     assert loc.match.tolist() == [[0, 1]]
     np.testing.assert_allclose(loc.coop_xy[0, 0], mono_t[0, 0], atol=1e-6)
+
+
+def test_infinite_covariances_invert_without_warnings():
+    # Estimates on top of each other get infinite covariances by design; inverting them must
+    # not print numpy's overflow warnings into a run's output (it did, game/DRT, 2 cooperators).
+    import warnings
+
+    from harness.localize.fuse import _inv2
+
+    m = np.array([[[np.inf, 0.0], [0.0, np.inf]], [[1e200, 1.0], [1.0, 1e200]], [[2.0, 0.0], [0.0, 4.0]]])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        out = _inv2(m)
+    np.testing.assert_allclose(out[2], [[0.5, 0.0], [0.0, 0.25]])

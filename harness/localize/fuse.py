@@ -146,10 +146,17 @@ def _bi_jacobian(est: Estimates, radar_xy, coop_xy, broadside):
 
 
 def _inv2(m):
+    """Inverses of 2 x 2 matrices (..., 2, 2) in closed form.
+
+    Estimates on top of each other get an infinite or near-infinite covariance
+    (:func:`parameter_covariances`), which overflows here to NaN or 0 as it always did; the
+    warnings numpy prints for it are expected, not the user's concern, and are silenced.
+    """
     a, b, c, d = m[..., 0, 0], m[..., 0, 1], m[..., 1, 0], m[..., 1, 1]
-    det = a * d - b * c
-    det = np.where(np.abs(det) > 0, det, np.finfo(float).tiny)
-    return np.stack([np.stack([d, -b], -1), np.stack([-c, a], -1)], -2) / det[..., None, None]
+    with np.errstate(over="ignore", invalid="ignore"):
+        det = a * d - b * c
+        det = np.where(np.abs(det) > 0, det, np.finfo(float).tiny)
+        return np.stack([np.stack([d, -b], -1), np.stack([-c, a], -1)], -2) / det[..., None, None]
 
 
 def parameter_covariances(est: Estimates, code, *, bandwidth_hz: float, num_antennas: int) -> np.ndarray:
