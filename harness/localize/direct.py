@@ -1260,9 +1260,10 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
                 n_p = norms[act[pend]]
                 tests_w = 1.0 / (noise[pend] * n_p)  # each system by its residual's noise, as the tests are
                 own_w = [np.where(np.arange(n_sys) == s, 1.0 / n_p, 0.0) for s in range(n_sys)] if n_sys > 1 else []
-                found = _statistic_peaks([z[pend] for z in res_z], np.stack([tests_w] + own_w + [tests_w], axis=1),
-                                         maps, grid, windows[act[pend]], folds, rows=at[act[pend]],
-                                         top=[0] * (1 + len(own_w)) + [_TOP_PEAKS])
+                looks = [tests_w] + own_w + ([tests_w] if k == 0 else [])
+                found = _statistic_peaks([z[pend] for z in res_z], np.stack(looks, axis=1), maps, grid,
+                                         windows[act[pend]], folds, rows=at[act[pend]],
+                                         top=[0] * (1 + len(own_w)) + ([_TOP_PEAKS] if k == 0 else []))
 
             def look(idx, v):
                 """Test the nearest window's peak of search ``v`` (of ``found``) in frames ``idx`` (of
@@ -1303,11 +1304,14 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
                 if alone.size == 0:
                     break
                 alone = alone[~look(alone, 1 + s)]
-            # Last, the nearest window's highest peaks under the tests' weights, each refined
-            # where it comes near a threshold: the thresholds are for the continuous maximum,
-            # and where the grid samples that maximum's peak low, another peak owns the grid's
-            # maximum (the combined test fired at 0.75x its share).
-            rest = np.flatnonzero(~hit)
+            # Last, while a frame has no detection yet, the nearest window's highest peaks under
+            # the tests' weights, each refined where it comes near a threshold: the thresholds
+            # are for the continuous maximum, and where the grid samples that maximum's peak low,
+            # another peak owns the grid's maximum (the combined test fired at 0.75x its share).
+            # Before any detection the residual is the data, whose maximum the thresholds are
+            # for; after one, its next peaks are more often the fit's leftovers (two cooperators
+            # each 1 m off, game/DRT: 17 % more false estimates with the look at every stop).
+            rest = np.flatnonzero(~hit) if k == 0 else np.empty(0, dtype=int)
             if rest.size:
                 z_idx = [z[rest] for z in res_z]
                 n_r = norms[act[rest]]
