@@ -773,7 +773,8 @@ def search_threshold(pfa, spectra, q, df, *, num_antennas: int, grid: tuple[int,
     (:func:`_overlap`).
 
     Measured (``harness localize``, S = 1, 20,000 noise-only frames per file, each system's
-    own peak and the nearest window's four highest peaks tested before a frame stops):
+    own peak and, before its first detection, the nearest window's four highest peaks tested
+    before a frame stops):
     frames with a detection 189 and 178 at pfa 1e-2 (noise variance 1 and 100; nominal 200,
     95 % interval [173, 228]), 17 and 16 at 1e-3 (nominal 20, [12, 29]). The combined test
     is the conservative one: the grid samples some of its continuous peaks low (testing
@@ -1068,7 +1069,8 @@ def _refined_tests(cur, res_z, res, idx, noise, norms, theta, r, u, g0, eta):
 #: same 171 frames (refinement raised the statistic by 1.4 % at the median).
 _REFINE_FROM = 0.7
 
-#: Local maxima of the search's nearest window looked at before a frame stops (:func:`_block`).
+#: Local maxima of the search's nearest window looked at before a frame with no detection
+#: stops (:func:`_block`).
 #: Noise-only frames (S = 1, cooperator at (30, 0) m, 40,000 frames at pfa 1e-2, nominal
 #: 400): frames with a detection 325 with the search's peak alone, 343 with 4, 344 with 16.
 _TOP_PEAKS = 4
