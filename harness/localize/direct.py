@@ -1256,44 +1256,57 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
                 hit[j_n] = True
 
             # Before a frame stops, its residuals are searched again under other weights (below,
-            # in this order): the searches share each system's transforms.
+            # in this order): the searches share each system's transforms. First with the
+            # search weighted as the tests are (each system by its residual's noise): under the
+            # first-guess weights a system whose residual still holds much power (a strong echo
+            # the fit has not yet calibrated) owns every peak of the search, and none passes the
+            # tests while the other system's targets do. Only where the residuals weigh the
+            # systems 1.5x or more away from the search's weights (elsewhere it finds the first
+            # search's peak).
+            rel = noise * cur.weights
+            miss = np.flatnonzero(~hit & (np.ptp(np.log(rel), axis=1) > np.log(1.5)))
             pend = np.flatnonzero(~hit)
             if pend.size:
                 n_p = norms[act[pend]]
                 tests_w = 1.0 / (noise[pend] * n_p)  # each system by its residual's noise, as the tests are
-                own_w = [np.where(np.arange(n_sys) == s, 1.0 / n_p, 0.0) for s in range(n_sys)] if n_sys > 1 else []
-                looks = [tests_w] + own_w + ([tests_w] if k == 0 else [])
-                found = _statistic_peaks([z[pend] for z in res_z], np.stack(looks, axis=1), maps, grid,
-                                         windows[act[pend]], folds, rows=at[act[pend]],
-                                         top=[0] * (1 + len(own_w)) + ([_TOP_PEAKS] if k == 0 else []))
+                specs = (([("tests", tests_w, 0)] if miss.size else [])
+                         + [(s, np.where(np.arange(n_sys) == s, 1.0 / n_p, 0.0), 0) for s in range(n_sys) if n_sys > 1]
+                         + ([("top", tests_w, _TOP_PEAKS)] if k == 0 else []))
+                searches = {name: v for v, (name, _, _) in enumerate(specs)}  # name -> index into ``found``
+                if specs:
+                    found = _statistic_peaks([z[pend] for z in res_z], np.stack([w for _, w, _ in specs], axis=1),
+                                             maps, grid, windows[act[pend]], folds, rows=at[act[pend]],
+                                             top=[t for _, _, t in specs])
 
-            def look(idx, v):
-                """Test the nearest window's peak of search ``v`` (of ``found``) in frames ``idx`` (of
-                ``act``), taking it where it passes; returns which passed."""
+            def take(idx, r_, u_, a_):
+                """Frames ``idx`` (of ``act``) detect (r_, u_) with amplitudes a_."""
+                rk[idx], uk[idx], ak[idx] = r_, u_, a_
+                if warm:  # not the first search's peak: its bi-static shift is not this one's
+                    sh0[idx] = 0.0
+                hit[idx] = True
+
+            def candidates(idx, name, width):
+                """The first ``width`` peaks of search ``name`` in frames ``idx`` (of ``act``): r, u
+                (n, width), the combined statistic (n, width) and the matched filters (n, S + 1,
+                width) there."""
                 at_p = np.searchsorted(pend, idx)
-                r2, u2 = _to_params(found[v][0][at_p, 0], found[v][1][at_p, 0], folds * m_tau, m_theta, dr_m)
-                r2 = np.maximum(r2, _MIN_RANGE_M)
-                st2, g2 = _candidate_stats(cur.take(idx), [z[idx] for z in res_z], noise[idx], r2[:, None], u2[:, None],
-                                           theta[act[idx]])
+                i_r, i_t = found[searches[name]]
+                r_, u_ = _to_params(i_r[at_p, :width], i_t[at_p, :width], folds * m_tau, m_theta, dr_m)
+                r_ = np.maximum(r_, _MIN_RANGE_M)
+                st_, g_ = _candidate_stats(cur.take(idx), [z[idx] for z in res_z], noise[idx], r_, u_, theta[act[idx]])
+                return r_, u_, st_, g_
+
+            def look(idx, name):
+                """Test the nearest window's peak of search ``name`` in frames ``idx`` (of ``act``),
+                taking it where it passes; returns which passed."""
+                r2, u2, st2, g2 = candidates(idx, name, 1)  # the nearest window's peak
                 a2 = g2[:, :, 0] / norms[act[idx]]
                 ok = _passes(st2[:, 0], a2, norms[act[idx]], noise[idx], eta[act[idx]])
-                j2 = idx[ok]
-                rk[j2], uk[j2], ak[j2] = r2[ok], u2[ok], a2[ok]
-                if warm:
-                    sh0[j2] = 0.0
-                hit[j2] = True
+                take(idx[ok], r2[ok, 0], u2[ok, 0], a2[ok])
                 return ok
 
-            # First with the search weighted as the tests are (each system by its residual's
-            # noise): under the first-guess weights a system whose residual still holds much power
-            # (a strong echo the fit has not yet calibrated) owns every peak of the search, and
-            # none passes the tests while the other system's targets do. Only where the residuals
-            # weigh the systems 1.5x or more away from the search's weights (elsewhere it finds the
-            # first search's peak).
-            rel = noise * cur.weights
-            miss = np.flatnonzero(~hit & (np.ptp(np.log(rel), axis=1) > np.log(1.5)))
             if miss.size:
-                look(miss, 0)
+                look(miss, "tests")
             # Then each system's own peak: a part's threshold is for that part's maximum over
             # the search (search_threshold), which need not be where the combined statistic
             # peaks. The search maximises a bi-static residual over the offsets the pose allows,
@@ -1305,7 +1318,7 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
             for s in range(n_sys):
                 if alone.size == 0:
                     break
-                alone = alone[~look(alone, 1 + s)]
+                alone = alone[~look(alone, s)]
             # Last, while a frame has no detection yet, the nearest window's highest peaks under
             # the tests' weights, each refined where it comes near a threshold: the thresholds
             # are for the continuous maximum, and where the grid samples that maximum's peak low,
@@ -1315,32 +1328,20 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
             # each 1 m off, game/DRT: 17 % more false estimates with the look at every stop).
             rest = np.flatnonzero(~hit) if k == 0 else np.empty(0, dtype=int)
             if rest.size:
-                z_idx = [z[rest] for z in res_z]
                 n_r = norms[act[rest]]
-                at_p = np.searchsorted(pend, rest)
-                r3, u3 = _to_params(found[-1][0][at_p], found[-1][1][at_p], folds * m_tau, m_theta, dr_m)
-                r3 = np.maximum(r3, _MIN_RANGE_M)
-                st3, g3 = _candidate_stats(cur.take(rest), z_idx, noise[rest], r3, u3, theta[act[rest]])
+                r3, u3, st3, g3 = candidates(rest, "top", _TOP_PEAKS)
                 open_ = np.ones(rest.size, dtype=bool)
                 for c in range(_TOP_PEAKS):  # highest first
                     a3 = g3[:, :, c] / n_r
                     ok = open_ & _passes(st3[:, c], a3, n_r, noise[rest], eta[act[rest]])
                     nr = np.flatnonzero(open_ & ~ok & _near(st3[:, c], a3, n_r, noise[rest], eta[act[rest]]))
-                    j3 = rest[ok]
-                    rk[j3], uk[j3], stat[j3], ak[j3] = r3[ok, c], u3[ok, c], st3[ok, c], a3[ok]
-                    hit[j3] = True
-                    if warm:
-                        sh0[j3] = 0.0
+                    take(rest[ok], r3[ok, c], u3[ok, c], a3[ok])
                     open_ &= ~ok
                     if nr.size:
                         jn = rest[nr]
-                        r_n, u_n, st_n, a_n, ok_n = _refined_tests(cur, res_z, res, jn, noise, n_r[nr], theta[act[jn]],
-                                                                  r3[nr, c], u3[nr, c], a3[nr] * n_r[nr], eta[act[jn]])
-                        j4 = jn[ok_n]
-                        rk[j4], uk[j4], stat[j4], ak[j4] = r_n[ok_n], u_n[ok_n], st_n[ok_n], a_n[ok_n]
-                        hit[j4] = True
-                        if warm:
-                            sh0[j4] = 0.0
+                        r_n, u_n, _, a_n, ok_n = _refined_tests(cur, res_z, res, jn, noise, n_r[nr], theta[act[jn]],
+                                                                r3[nr, c], u3[nr, c], a3[nr] * n_r[nr], eta[act[jn]])
+                        take(jn[ok_n], r_n[ok_n], u_n[ok_n], a_n[ok_n])
                         open_[nr[ok_n]] = False
                     if not open_.any():
                         break
