@@ -393,6 +393,16 @@ class _Joint:
             step = _solve_spd(H, grad)
             predicted = np.einsum("fi,fi->f", grad, step) + lams * np.einsum("fi,fi,fi->f", diag, step, step)
             done = (predicted <= rtol * np.abs(costs)) & (lams <= 1e-3)
+            if done.any():
+                # A frame that is done takes no step and leaves: its trial point is not evaluated
+                # (the fits end with every frame done at once, so this saves a whole evaluation).
+                left = np.flatnonzero(~done)
+                going = going[left]
+                if going.size == 0:
+                    break
+                sub = self.take(going)
+                rs, us, amps, ths, costs, lams = rs[left], us[left], amps[left], ths[left], costs[left], lams[left]
+                step, diag, predicted, done = step[left], diag[left], predicted[left], done[left]
             st = step[:, :(geo + 2) * K].reshape(len(going), geo + 2, K)
             amp_new = amps + st[:, 0:geo:2] + 1j * st[:, 1:geo:2]
             r_new = np.maximum(rs + st[:, geo], _MIN_RANGE_M)
