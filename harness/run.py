@@ -666,7 +666,9 @@ def _finish_detected(job: _Job, *, scenario: Scenario, options: LocalizerOptions
         sets.append((idx, METHODS.index(method), g, g_rel.gospa_m))
         f, k = np.nonzero(vis)
         hit = g.index[f, k] >= 0
-        xy = np.where(hit[:, None], est_xy[f, np.maximum(g.index[f, k], 0)], np.nan)
+        # (a method may have no estimate in any frame of the chunk: nothing to index then)
+        xy = (np.where(hit[:, None], est_xy[f, np.maximum(g.index[f, k], 0)], np.nan) if est_xy.shape[1]
+              else np.full((f.size, 2), np.nan))
         fe, j = np.nonzero(g.false_est)
         m = METHODS.index(method)
         pieces.append((idx[f], np.full(f.size, m), k, xy, g.dist_m[f, k], np.where(hit, "hit", "miss")))

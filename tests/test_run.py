@@ -201,6 +201,21 @@ def test_a_run_with_nothing_in_view_warns_nothing(tmp_path, capsys):
     assert "Warning" not in capsys.readouterr().err
 
 
+def test_a_run_whose_methods_detect_nothing_scores_every_target_a_miss(tmp_path):
+    """Targets in view but 40 dB below the noise: no method detects anything in any frame (a
+    chunk whose estimates have no column at all), and every true target is a miss."""
+    path = tmp_path / "blind.yaml"
+    path.write_text(SMALL.replace("duration_s: 40", "duration_s: 20")
+                    + "link_budget: {snr_mono_db: -40, snr_bi_db: -40}\n")
+    assert main(["run", str(path), "--out", str(tmp_path / "run"), "--quiet", "--workers", "1"]) == 0
+    t = pd.read_csv(tmp_path / "run" / "targets.csv", dtype={"ego_id": str, "target_id": str})
+    g = pd.read_csv(tmp_path / "run" / "gospa.csv", dtype={"ego_id": str})
+    assert len(t) > 0 and (g.num_true > 0).any()
+    # pfa 1e-3 per frame: a false estimate or two may appear in a run of ~100 frames, no hit
+    assert (t.outcome != "hit").all() and (t.outcome == "miss").sum() == g.num_true.sum()
+    assert t.loc[t.outcome == "miss", ["est_x_m", "est_y_m", "err_m"]].isna().all().all()
+
+
 def test_interrupted_run_exits_130_and_leaves_no_results(tmp_path, capsys, monkeypatch):
     import harness.run
 
