@@ -141,7 +141,7 @@ class SimulationConfig:
     """SUMO time stepping and the radar frame clock."""
 
     duration_s: float = _f(300.0, "simulated time (SUMO end)", unit="s", gt=0)
-    step_length_s: float = _f(0.1, "SUMO step length", unit="s", gt=0, le=10)
+    step_length_s: float = _f(0.1, "SUMO step length (SUMO's least is 0.001 s)", unit="s", ge=0.001, le=10)
     frame_interval_s: float = _f(0.1, "time between radar frames; a multiple of step_length_s",
                                  unit="s", gt=0)
     warmup_s: float = _f(0.0, "simulated time before the first radar frame", unit="s", ge=0)
@@ -155,7 +155,8 @@ class SimulationConfig:
 class RadarConfig:
     """PMCW radar of every vehicle (paper's defaults)."""
 
-    bandwidth_hz: float = _f(150e6, "chip rate = bandwidth (paper: 150 MHz)", unit="Hz", gt=0)
+    bandwidth_hz: float = _f(150e6, "chip rate = bandwidth (paper: 150 MHz), 1 MHz to 10 GHz", unit="Hz",
+                              ge=1e6, le=1e10)
     code_length: int = _f(50, "code length L (paper: 50); unambiguous delay L / bandwidth",
                           ge=2)
     num_antennas: int = _f(10, "receive ULA elements N (paper: 10); at least 2 for an angle",
@@ -181,8 +182,9 @@ class LinkBudgetConfig:
     reference_range_m: float = _f(20.0, "range of the reference target (bi-static: both legs)",
                                   unit="m", gt=0)
     snr_mono_db: float = _f(20.0, "mono-static per-sample SNR of the reference target",
-                            unit="dB")
-    snr_bi_db: float = _f(25.0, "bi-static per-sample SNR of the reference target", unit="dB")
+                            unit="dB", ge=-100, le=100)
+    snr_bi_db: float = _f(25.0, "bi-static per-sample SNR of the reference target", unit="dB", ge=-100,
+                          le=100)
     target_rcs_m2: float | None = _f(None, "mean RCS of every target vehicle; null = per SUMO "
                                            "vehicle class (harness.scene.rcs, README)",
                                      unit="m^2", gt=0)
@@ -232,7 +234,7 @@ class LocalizerConfig:
     pfa: float = _f(1e-3, "cfar: probability that a noise-only frame gives a detection, per system",
                     gt=0, le=0.1)
     max_targets: int = _f(40, "cfar: most detections per frame and system (folded echoes "
-                          "from beyond max_range_m included)", ge=1)
+                          "from beyond max_range_m included)", ge=1, le=64)
     fold_prior: Literal["radar_equation", "none"] = _f(
         "radar_equation", "cfar: where an echo's range fold is not told by the delays, the power the radar "
                           "equation predicts at each fold decides it (harness.localize.ghosts): folded "
@@ -251,7 +253,7 @@ class MetricsConfig:
     """Error and set metrics of a run."""
 
     gospa_c_m: float = _f(2.0, "GOSPA cutoff c (alpha = 2, p = 2): a pair of estimate and target this far "
-                               "apart or more is a miss and a false estimate", unit="m", gt=0)
+                               "apart or more is a miss and a false estimate", unit="m", gt=0, le=1000)
     truth: Literal["scene", "view"] = _f(
         "scene", "cfar: the true targets each method is scored against (Pd, GOSPA, outcome rows); "
                  "scene: those in the ego's view, seen by any of the frame's systems (a single "
@@ -513,6 +515,11 @@ MAX_SAMPLE_POWER = 1e30
 #: 460 MB, 175 MB; 10^9, a duration of 1e9 s, filled 2.4 GB of memory in 6 s).
 MAX_RANDOM_TRIPS = 1_000_000
 
+#: Most unambiguous ranges (delay windows, ``c L / (2 B)``) out to ``radar.max_echo_range_m``: the
+#: joint search spans each of them (its cell maps grow with their number; the default is 3, and
+#: 1e9 m asked numpy for 19 GiB for one block).
+MAX_ECHO_WINDOWS = 16
+
 #: Most cells of an FFT search grid (``localizer.grid``, ``--grid``): a frame's search holds a few
 #: arrays of 8 bytes a cell (32 MiB each at this size; the defaults are 128 x 32 and 256 x 256),
 #: and 10^6 x 10^6 asked numpy for 7.3 TiB at once.
@@ -565,6 +572,15 @@ def _check_cross(sc: Scenario) -> None:
     if sc.radar.max_echo_range_m < sc.radar.max_range_m:
         raise _Invalid("radar.max_echo_range_m", f"must be >= max_range_m = {sc.radar.max_range_m:g}, "
                                                  f"got {sc.radar.max_echo_range_m:g}")
+    from harness.radar.waveform import SPEED_OF_LIGHT_M_S
+
+    window_m = SPEED_OF_LIGHT_M_S * sc.radar.code_length / (2.0 * sc.radar.bandwidth_hz)
+    if sc.radar.max_echo_range_m > MAX_ECHO_WINDOWS * window_m * (1 + 1e-9):
+        # the joint search spans every delay window out to max_echo_range_m (its maps grow with them)
+        raise _Invalid("radar.max_echo_range_m", f"must be at most {MAX_ECHO_WINDOWS} unambiguous ranges of c "
+                                                 f"code_length / (2 bandwidth_hz) = {window_m:.4g} m "
+                                                 f"({MAX_ECHO_WINDOWS * window_m:.4g} m), got "
+                                                 f"{sc.radar.max_echo_range_m:g}")
     if sc.radar.min_range_m >= sc.radar.max_range_m:
         raise _Invalid("radar.min_range_m", f"must be < max_range_m = {sc.radar.max_range_m:g}, "
                                             f"got {sc.radar.min_range_m:g}")
@@ -583,6 +599,9 @@ def _check_cross(sc: Scenario) -> None:
                                                f"{', '.join(SUMO_VEHICLE_CLASSES)}")
     if d.kind == "routes" and not d.route_files:
         raise _Invalid("demand.route_files", "kind 'routes' needs at least one route file")
+    if d.kind == "random_trips" and d.route_files:
+        raise _Invalid("demand.route_files", "read only with demand.kind: routes (random_trips generates its own "
+                                             "trips): set kind: routes, or drop route_files")
     grid = sc.localizer.grid
     if grid is not None and (grid[0] < sc.radar.code_length or grid[1] < sc.radar.num_antennas):
         raise _Invalid("localizer.grid", f"must be at least (code_length, num_antennas) = "

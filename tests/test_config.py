@@ -119,6 +119,15 @@ def test_overrides(tmp_path):
     ("demand:\n  period_s: 1e-6\n", "demand.period_s: 3e+08 random trips"),
     ("localizer:\n  grid: [100000, 100000]\n",
      "localizer.grid: 100000 x 100000 = 10,000,000,000 cells is more than 4,194,304"),
+    # finite but absurd values that passed the checks and then failed after SUMO had started
+    ("simulation:\n  step_length_s: 1e-6\n", "simulation.step_length_s: must be in [0.001, 10], got 1e-06"),
+    ("radar:\n  bandwidth_hz: 1e15\n", "radar.bandwidth_hz: must be in [1000000, 10000000000]"),
+    ("radar:\n  max_echo_range_m: 1e9\n", "radar.max_echo_range_m: must be at most 16 unambiguous ranges of c "
+                                          "code_length / (2 bandwidth_hz) = 49.97 m (799.4 m), got 1e+09"),
+    ("localizer:\n  max_targets: 100000\n", "localizer.max_targets: must be in [1, 64], got 100000"),
+    ("metrics:\n  gospa_c_m: 1e300\n", "metrics.gospa_c_m: must be in (0, 1000], got 1e+300"),
+    ("link_budget:\n  snr_bi_db: -1e300\n", "link_budget.snr_bi_db: must be in [-100, 100], got -1e+300"),
+    ("demand:\n  route_files: [a.rou.xml]\n", "demand.route_files: read only with demand.kind: routes"),
 ])
 def test_one_line_errors(tmp_path, body, message):
     expect_error(write(tmp_path, f"network: {GRID}\n{body}"), message)

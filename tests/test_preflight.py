@@ -279,7 +279,7 @@ def test_run_folder_holding_other_files_is_not_replaced(tiny, tmp_path, capsys):
     assert (mine / "thesis.tex").read_text() == "months of work\n"
 
 
-@pytest.mark.parametrize("override", ["link_budget.snr_mono_db=400", "link_budget.noise_var=1e300",
+@pytest.mark.parametrize("override", ["link_budget.noise_var=1e25", "link_budget.noise_var=1e300",
                                       "link_budget.target_rcs_m2=1e300"])
 def test_link_budget_beyond_single_precision(tiny, tmp_path, capsys, override):
     # these ran SUMO and then failed (or warned) in the estimator: refused before it starts

@@ -186,6 +186,21 @@ def test_bad_scenario_writes_nothing(tmp_path, capsys, yaml_text, needle):
     assert not out.exists()
 
 
+def test_inputs_sumo_refuses_at_start_give_one_line_and_leave_nothing(tmp_path, capsys):
+    """A route file that passes the checks (its edges are in the network) but names a route
+    that does not exist: SUMO refuses it when it starts, which is bad input (exit 2, one line),
+    not a traceback, and the run folder is not created."""
+    (tmp_path / "bad.rou.xml").write_text('<routes><vehicle id="v" depart="0" route="nope"/></routes>')
+    path = tmp_path / "bad.yaml"
+    path.write_text(SMALL.replace("demand: {period_s: 0.4}", "demand: {kind: routes, route_files: [bad.rou.xml]}"))
+    out = tmp_path / "run"
+    assert main(["run", str(path), "--out", str(out), "--quiet", "--workers", "1"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    mine = [line for line in err if line.startswith("harness:")]
+    assert len(mine) == 1 and "SUMO refused" in mine[0] and "'nope'" in mine[0], err
+    assert "Traceback" not in "\n".join(err) and not out.exists()
+
+
 def test_a_run_with_nothing_in_view_warns_nothing(tmp_path, capsys):
     """Targets only between 0.5 and 0.6 m: every frame is empty, the run still completes,
     and its figures (no curves, so no legends) raise no warning of any kind."""

@@ -33,6 +33,8 @@ from pathlib import Path
 
 import numpy as np
 
+from harness.errors import ToolError
+
 __all__ = ["Snapshot", "SumoSession", "frame_snapshots", "sumo_version"]
 
 # The process's single libsumo simulation. A module-level flag is the right scope: libsumo
@@ -196,6 +198,13 @@ class SumoSession:
         _ACTIVE_SESSION = self
         try:
             libsumo.start(self.command())
+        except libsumo.TraCIException as exc:
+            # SUMO refused its inputs (a route naming an unknown route or type, a duplicate id...):
+            # bad input that the checks before it cannot all foresee, not a crash
+            _ACTIVE_SESSION = None
+            msg = str(exc).strip()
+            detail = msg.rstrip(".") if msg and msg != "Process Error" else "see SUMO's message above"
+            raise ToolError(f"SUMO refused the scenario at start: {detail}") from None
         except Exception:
             _ACTIVE_SESSION = None
             raise
