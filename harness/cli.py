@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import os
 import sys
 from pathlib import Path
 
@@ -111,6 +112,10 @@ def _cmd_run(args: argparse.Namespace) -> int:
           f"({m['counts']['frames_no_targets']} without targets, {m['counts']['frames_no_coop']} without a "
           f"cooperator), wall {m['wall_s']:.1f} s")
     print(result.summary.to_string(index=False, float_format=lambda v: f"{v:.4g}"))
+    if m["counts"]["frames"] == 0:
+        print(f"harness: warning: the run made no radar frame: no vehicle was driving from warmup_s "
+              f"({scenario.simulation.warmup_s:g} s) to duration_s ({scenario.simulation.duration_s:g} s); look at the "
+              f"demand (vehicle_class, min_distance_m, the route files' departures) and {out}/sumo/", file=sys.stderr)
     if not args.quiet:
         from harness.run import format_profile
 
@@ -379,6 +384,15 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt as exc:
         print(f"harness: interrupted ({interrupts.signal_name(exc)})", file=sys.stderr)
         return interrupts.exit_status(exc)
+    except BrokenPipeError:
+        # the reader of our output went away (`harness run | head`): whatever was being written
+        # to files is complete; the rest of the printout has nowhere to go (Python's recipe:
+        # stdout to devnull so that the interpreter's own flush at exit does not fail again)
+        try:
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        except Exception:  # noqa: BLE001  (stdout without a descriptor: nothing to redirect)
+            pass
+        return 1
 
 
 if __name__ == "__main__":  # pragma: no cover

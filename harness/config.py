@@ -515,6 +515,9 @@ MAX_SAMPLE_POWER = 1e30
 #: 460 MB, 175 MB; 10^9, a duration of 1e9 s, filled 2.4 GB of memory in 6 s).
 MAX_RANDOM_TRIPS = 1_000_000
 
+#: Largest scenario file read (bytes).
+MAX_SCENARIO_BYTES = 1_000_000
+
 #: Most unambiguous ranges (delay windows, ``c L / (2 B)``) out to ``radar.max_echo_range_m``: the
 #: joint search spans each of them (its cell maps grow with their number; the default is 3, and
 #: 1e9 m asked numpy for 19 GiB for one block).
@@ -775,7 +778,12 @@ def load_scenario(path: str | os.PathLike[str], overrides: Sequence[str] | None 
     """
     source = os.fspath(path)
     try:
-        text = Path(path).read_text(encoding="utf-8")
+        with open(path, "rb") as fh:
+            # a scenario is a few kB: more is not one (/dev/zero was read until memory ran out)
+            data = fh.read(MAX_SCENARIO_BYTES + 1)
+        if len(data) > MAX_SCENARIO_BYTES:
+            raise ConfigError(f"{source}: more than {MAX_SCENARIO_BYTES:,} bytes: not a scenario file")
+        text = data.decode("utf-8")
     except OSError as e:
         raise ConfigError(f"{source}: cannot read scenario: {e.strerror or e}") from None
     except UnicodeDecodeError as e:

@@ -219,6 +219,7 @@ def check_output_dir(path: str | os.PathLike, *, option: str = "--out") -> None:
         One line naming the option and the path.
     """
     path = Path(path)
+    _check_name_lengths(path, option)
     if path.exists() or path.is_symlink():
         if not path.is_dir():
             raise UserError(f"{option} {path}: exists and is not a folder")
@@ -227,6 +228,24 @@ def check_output_dir(path: str | os.PathLike, *, option: str = "--out") -> None:
             raise UserError(f"{option} {path}: cannot write into it ({why})")
         return
     _check_parent(path, option)
+
+
+#: Longest name of one path component most file systems take (bytes), less what the staging
+#: sibling of a run folder adds to it (``.<name>.partial-<pid>``, io/folder.py).
+_NAME_MAX = 255
+_STAGING_EXTRA = len(".") + len(".partial-") + 10
+
+
+def _check_name_lengths(path: Path, option: str) -> None:
+    """Every component of `path` fits the file system's name limit, the last with room for the
+    staging sibling's prefix and suffix (a 300-character name failed after SUMO had started)."""
+    parts = path.parts
+    for i, part in enumerate(parts):
+        limit = _NAME_MAX - (_STAGING_EXTRA if i == len(parts) - 1 else 0)
+        size = len(os.fsencode(part))
+        if size > limit:
+            raise UserError(f"{option} {path}: the name {part[:20]!r}... is {size} bytes, more than {limit} "
+                            f"(the file system's limit, less room for the run's temporary sibling)")
 
 
 def check_output_file(path: str | os.PathLike, *, option: str = "--out") -> None:

@@ -7,7 +7,9 @@ command's options and checks live next to each other.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
+from collections.abc import Iterator
 from pathlib import Path
 
 import numpy as np
@@ -64,6 +66,18 @@ def _run_dir(path: str, *, option: str = "RUN_DIR", command: str | None = None) 
     return p
 
 
+@contextlib.contextmanager
+def _readable(run_dir) -> Iterator[None]:
+    """A run folder's files that have the right columns but damaged contents (text in a number
+    column, a truncated ``vehicles.npz``) stop a viewer with one line, not a traceback."""
+    import zipfile
+
+    try:
+        yield
+    except (ValueError, TypeError, zipfile.BadZipFile, EOFError) as exc:
+        raise UserError(f"{run_dir}: a file of the run is damaged ({type(exc).__name__}: {exc})") from None
+
+
 def _cmd_replot(args: argparse.Namespace) -> int:
     from harness.figures import write_run_figures
 
@@ -72,7 +86,8 @@ def _cmd_replot(args: argparse.Namespace) -> int:
     bin_s = args.time_bin if args.time_bin is not None else float(manifest.get("time_bin_s", 10.0))
     if not bin_s > 0:
         raise UserError(f"--time-bin must be positive, got {bin_s:g}")
-    written = write_run_figures(run_dir, scenario=manifest["scenario"], time_bin_s=bin_s)
+    with _readable(run_dir):
+        written = write_run_figures(run_dir, scenario=manifest["scenario"], time_bin_s=bin_s)
     print("wrote " + ", ".join(str(p) for p in written))
     return 0
 
@@ -101,7 +116,8 @@ def _cmd_show(args: argparse.Namespace) -> int:
         out = Path(args.out) if args.out else None
         if out is not None:
             animation_writer(out)  # checked before anything is read
-    run = load_run(args.run_dir)
+    with _readable(args.run_dir):
+        run = load_run(args.run_dir)
     if args.animate is not None:
         ego = args.ego
         if ego is None:

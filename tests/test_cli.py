@@ -87,6 +87,7 @@ def _corrupt(path, **changes):
         (dict(y_mono=np.full((10, 50), np.inf, complex)), "y_mono", "non-finite"),
         (dict(bandwidth_hz=np.float64(-1.0)), "bandwidth_hz", "positive"),
         (dict(coop_xy=np.zeros(3)), "coop_xy", "shape"),
+        (dict(y_mono=np.ones((10, 50))), "y_mono", "must be complex"),  # real: amplitudes came out halved
     ],
 )
 def test_localize_malformed(obs_file, tmp_path, capsys, change, key, words):
@@ -344,3 +345,16 @@ def test_localize_quiet_has_no_bar(tmp_path, capsys):
     assert "frame/s" not in capsys.readouterr().err
     assert main(["localize", str(tmp_path / "q.npz"), "--out", str(tmp_path / "q2.csv")]) == 0
     assert "localize" in capsys.readouterr().err
+
+
+def test_a_reader_that_goes_away_is_not_a_traceback(monkeypatch, capsys):
+    """`harness run --check | head -0`: the print meets a closed pipe; exit 1, no traceback."""
+    import io
+
+    class Closed(io.StringIO):
+        def write(self, text):
+            raise BrokenPipeError(32, "Broken pipe")
+
+    monkeypatch.setattr("sys.stdout", Closed())
+    assert main(["run", "--check"]) == 1
+    assert "Traceback" not in capsys.readouterr().err

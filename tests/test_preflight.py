@@ -328,3 +328,15 @@ def test_unknown_vehicle_class(tiny, tmp_path, capsys):
     # randomTrips used to fail on it after the run folder was made
     refused(["run", tiny, "--out", tmp_path / "out", "--set", "demand.vehicle_class=spaceship"], tmp_path, capsys,
             "demand.vehicle_class: unknown SUMO vehicle class 'spaceship'; known: passenger")
+
+
+def test_names_longer_than_the_file_system_takes_are_refused(tiny, tmp_path, capsys):
+    # they passed --check, then the run's temporary sibling (.<name>.partial-<pid>) failed to be made
+    refused(["run", tiny, "--out", tmp_path / ("b" * 250)], tmp_path, capsys, "is 250 bytes, more than 235")
+    refused(["run", tiny, "--set", "name=" + "a" * 300], tmp_path, capsys, "run folder", "is 300 bytes")
+
+
+def test_a_file_too_large_to_be_a_scenario_is_refused_unread(tmp_path, capsys):
+    big = tmp_path / "big.yaml"
+    big.write_text("# " + "x" * 1_000_000 + "\n")
+    refused(["run", big, "--check"], tmp_path, capsys, "more than 1,000,000 bytes: not a scenario file")

@@ -201,6 +201,16 @@ def test_inputs_sumo_refuses_at_start_give_one_line_and_leave_nothing(tmp_path, 
     assert "Traceback" not in "\n".join(err) and not out.exists()
 
 
+def test_a_run_without_frames_says_so(tmp_path, capsys):
+    """No trip is as long as the minimum distance asked: no vehicle, no frame; the run completes
+    and says why its tables are empty."""
+    path = tmp_path / "empty.yaml"
+    path.write_text(SMALL.replace("demand: {period_s: 0.4}", "demand: {period_s: 0.4, min_distance_m: 1.0e6}"))
+    assert main(["run", str(path), "--out", str(tmp_path / "run"), "--quiet", "--workers", "1"]) == 0
+    assert len(pd.read_csv(tmp_path / "run" / "frames.csv")) == 0
+    assert "warning: the run made no radar frame" in capsys.readouterr().err
+
+
 def test_a_run_with_nothing_in_view_warns_nothing(tmp_path, capsys):
     """Targets only between 0.5 and 0.6 m: every frame is empty, the run still completes,
     and its figures (no curves, so no legends) raise no warning of any kind."""

@@ -143,3 +143,24 @@ def test_show_cli_refuses_non_finite_options_and_damaged_runs(tmp_path, capsys):
         err = capsys.readouterr().err.strip().splitlines()
         assert len(err) == 1 and needle in err[0], (argv, damage, err)
     assert not (run / "show").exists() and not list(tmp_path.glob("[af].*"))
+
+
+def test_viewers_refuse_damaged_contents_in_one_line(tmp_path, capsys):
+    """Columns all there but the contents damaged: text in a number column (replot), a
+    truncated vehicles.npz (show). One line and exit 2, not a traceback."""
+    from harness.cli import main
+
+    run = fake_run(tmp_path / "run")
+    targets = pd.read_csv(run / "targets.csv")
+    targets["range_m"] = 20.0  # what replot reads beside show's columns
+    targets["time_s"] = targets["time_s"].astype(str)
+    targets.loc[0, "time_s"] = "abc"
+    targets.to_csv(run / "targets.csv", index=False)
+    assert main(["replot", str(run)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "a file of the run is damaged" in err[0], err
+    run2 = fake_run(tmp_path / "run2")
+    (run2 / "vehicles.npz").write_bytes((run2 / "vehicles.npz").read_bytes()[:200])
+    assert main(["show", str(run2), "--out", str(tmp_path / "f.png")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "damaged (BadZipFile" in err[0], err

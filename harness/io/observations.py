@@ -98,6 +98,11 @@ def read_observation(path: str | os.PathLike) -> Observation:
 
     y_mono = numeric("y_mono", complex_ok=True)
     y_bi = numeric("y_bi", complex_ok=True)
+    for key, y in (("y_mono", y_mono), ("y_bi", y_bi)):
+        # real samples are not the model's (its noise is circular complex): read as complex they
+        # gave amplitudes half the truth, silently
+        if not np.iscomplexobj(y):
+            raise bad(key, f"must be complex (frequency-domain samples, CONVENTIONS.md), got dtype {y.dtype}")
     framed = y_mono.ndim == 3
     want = "(F, N, L)" if framed else "(N, L)"
     for key, y in (("y_mono", y_mono), ("y_bi", y_bi)):
