@@ -386,13 +386,26 @@ def main(argv: list[str] | None = None) -> int:
         return interrupts.exit_status(exc)
     except BrokenPipeError:
         # the reader of our output went away (`harness run | head`): whatever was being written
-        # to files is complete; the rest of the printout has nowhere to go (Python's recipe:
-        # stdout to devnull so that the interpreter's own flush at exit does not fail again)
-        try:
-            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
-        except Exception:  # noqa: BLE001  (stdout without a descriptor: nothing to redirect)
-            pass
+        # to files is complete; the rest of the printout has nowhere to go
+        _silence_stdout()
         return 1
+    except OSError as exc:
+        # the machine, not the input: a full disk, standard output on /dev/full, an I/O error.
+        # A run folder being written is removed by its staging (io/folder.py) before this.
+        where = exc.filename if exc.filename is not None else "standard output"
+        print(f"harness: error: {exc.strerror or exc}: {where}", file=sys.stderr)
+        if exc.filename is None:
+            _silence_stdout()
+        return 1
+
+
+def _silence_stdout() -> None:
+    """Standard output to devnull (Python's recipe), so that the interpreter's own flush at exit
+    does not fail a second time on a stream that already failed."""
+    try:
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+    except Exception:  # noqa: BLE001  (stdout without a descriptor: nothing to redirect)
+        pass
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -358,3 +358,18 @@ def test_a_reader_that_goes_away_is_not_a_traceback(monkeypatch, capsys):
     monkeypatch.setattr("sys.stdout", Closed())
     assert main(["run", "--check"]) == 1
     assert "Traceback" not in capsys.readouterr().err
+
+
+def test_a_full_standard_output_is_one_line(monkeypatch, capsys):
+    """`harness run --check > /dev/full`: ENOSPC on the print; one line naming standard output, exit 1."""
+    import errno
+    import io
+
+    class Full(io.StringIO):
+        def write(self, text):
+            raise OSError(errno.ENOSPC, "No space left on device")
+
+    monkeypatch.setattr("sys.stdout", Full())
+    assert main(["run", "--check"]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == ["harness: error: No space left on device: standard output"], err

@@ -61,7 +61,10 @@ def _swap(partial: Path, out: Path) -> None:
         old = out.parent / f".{out.name}.old-{os.getpid()}"
         os.rename(out, old)
         os.rename(partial, out)
-        shutil.rmtree(old, ignore_errors=True)
+        if old.is_symlink():  # `out` was a link: the link goes, what it pointed to stays
+            old.unlink()
+        else:
+            shutil.rmtree(old, ignore_errors=True)
     else:
         os.rename(partial, out)
 
