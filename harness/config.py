@@ -219,7 +219,9 @@ class LocalizerConfig:
                         method=True)
     grid: tuple[int, int] | None = _f(None, "FFT search grid (M_tau, M_theta), at least "
                                             "(code_length, num_antennas); null = the "
-                                            "estimator's default", ge=1)
+                                            "estimator's default (fft 256 x 256, nomp 128 x 32), "
+                                            "grown by powers of two where the code or array "
+                                            "is larger", ge=1)
     association: str = _f("hungarian", "mono/bi association: exhaustive, greedy, hungarian, gnn",
                           method=True)
     fusion: str = _f("covariance", "fusion: amplitude (paper eq. 29), covariance, wls",
@@ -620,16 +622,20 @@ def _check_cross(sc: Scenario) -> None:
         raise _Invalid("name", f"must be a plain folder name (no '/', not starting with '.'), got {sc.name!r}")
     if grid is None:
         try:
-            from harness.localize.estimate import DEFAULT_GRID
+            from harness.localize.estimate import DEFAULT_GRID, default_grid
         except ImportError:  # pragma: no cover -- the localizer is part of the package
             DEFAULT_GRID = {}
-        default = DEFAULT_GRID.get(sc.localizer.estimator)
-        if default is not None and (default[0] < sc.radar.code_length or default[1] < sc.radar.num_antennas):
-            key = "radar.code_length" if default[0] < sc.radar.code_length else "radar.num_antennas"
-            raise _Invalid(key, f"{getattr(sc.radar, key.split('.')[1])} exceeds the {sc.localizer.estimator} "
-                                f"estimator's default grid {list(default)} (M_tau, M_theta); set localizer.grid "
-                                f"to at least [{max(default[0], sc.radar.code_length)}, "
-                                f"{max(default[1], sc.radar.num_antennas)}]")
+        # the default grid grows with the code and the array (default_grid): past the cells limit
+        # the user chooses
+        for method in dict.fromkeys((sc.localizer.estimator, "nomp")):  # nomp's: the direct estimator's
+            if method not in DEFAULT_GRID:
+                continue
+            default = default_grid(method, sc.radar.code_length, sc.radar.num_antennas)
+            if grid_cells_problem(default):
+                raise _Invalid("localizer.grid", f"not given, and the {method} default for (code_length, "
+                                                 f"num_antennas) = ({sc.radar.code_length}, "
+                                                 f"{sc.radar.num_antennas}), {default[0]} x {default[1]}: "
+                                                 f"{grid_cells_problem(default)}")
 
 
 def _resolve_files(sc: Scenario, base_dir: Path | None) -> Scenario:

@@ -77,10 +77,16 @@ def localize_files(files, *, options: LocalizerOptions = LocalizerOptions(), out
             raise UserError(f"{name}: num_targets: {k_max} is above --max-targets {max_targets} (the "
                             f"estimators' time grows about as K^3); pass --max-targets {k_max} to allow it")
         (n, l), l_bi = obs.y_mono.shape[1:], obs.y_bi.shape[2]
-        m_tau, m_theta = options.resolved_grid
+        m_tau, m_theta = options.grid_for(max(l, l_bi), n)
         if m_tau < max(l, l_bi) or m_theta < n:
             raise UserError(f"{name}: --grid {m_tau} {m_theta} is smaller than the observation (L, N) = "
                             f"({max(l, l_bi)}, {n}); give at least --grid {max(m_tau, l, l_bi)} {max(m_theta, n)}")
+        from harness.config import grid_cells_problem
+
+        if options.grid is None and grid_cells_problem((m_tau, m_theta)):
+            # the default grows with the observation; past the limit the user chooses
+            raise UserError(f"{name}: the default grid for (L, N) = ({max(l, l_bi)}, {n}), {m_tau} x {m_theta}: "
+                            f"{grid_cells_problem((m_tau, m_theta))} (--grid)")
     if int(chunk_frames) != chunk_frames or chunk_frames < 1:
         raise ValueError(f"chunk_frames must be a positive integer, got {chunk_frames!r}")
     from tqdm import tqdm

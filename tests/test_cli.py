@@ -373,3 +373,23 @@ def test_a_full_standard_output_is_one_line(monkeypatch, capsys):
     assert main(["run", "--check"]) == 1
     err = capsys.readouterr().err.strip().splitlines()
     assert err == ["harness: error: No space left on device: standard output"], err
+
+
+def test_localize_a_long_code_and_a_large_array_without_grid(tmp_path):
+    """A radar unlike the paper's (L = 256, N = 16): `harness localize` without --grid searches
+    the default grown to the data and detects the paper's four targets. 30 dB SNR_r: the CRB is
+    ~1 mm, so 2 cm is many standard deviations and still far below a grid cell (0.25 m)."""
+    from harness.radar.waveform import Waveform
+
+    setup = PaperSetup(waveform=Waveform(bandwidth_hz=150e6, code_length=256, num_antennas=16))
+    codes = paper_codes(3, setup)
+    tr = simulate_trials(setup, 30.0, 4, np.random.default_rng(3), codes)
+    path = tmp_path / "big.npz"
+    write_observation(path, Observation(y_mono=tr.y_mono, y_bi=tr.y_bi, code_mono=codes[0], code_bi=codes[1],
+                                        bandwidth_hz=150e6, radar_xy=np.zeros(2), coop_xy=np.array([30.0, 0.0]),
+                                        num_targets=None, framed=True))
+    assert main(["localize", str(path), "--out", str(tmp_path / "big.csv"), "--quiet"]) == 0
+    coop = pd.read_csv(tmp_path / "big.csv").query("system == 'coop'")
+    assert coop.groupby("frame").size().tolist() == [4] * 4
+    d = np.hypot(coop.x_m.to_numpy()[:, None] - setup.targets[:, 0], coop.y_m.to_numpy()[:, None] - setup.targets[:, 1])
+    assert d.min(axis=1).max() < 0.02, d.min(axis=1)

@@ -250,3 +250,30 @@ def test_angle_dft_is_the_zero_padded_fft_over_antennas(n, m):
     got = grid_fft(z, 48, angle_dft(n, m))
     assert got.shape == (5, m, 48) and got.dtype == np.complex64
     np.testing.assert_allclose(got, ref, rtol=0, atol=1e-5 * np.abs(ref).max())
+
+
+def test_default_grid_grows_with_the_code_and_the_array():
+    from harness.localize.estimate import DEFAULT_GRID, GRID_REFERENCE, default_grid
+
+    for method, grid in DEFAULT_GRID.items():
+        assert default_grid(method, *GRID_REFERENCE) == grid
+        assert default_grid(method, *grid) == grid  # covered: as it always was
+    # an axis not covered keeps the reference's oversampling, by a power of two (nomp: 2.56 -> 4)
+    assert default_grid("nomp", 256, 16) == (1024, 32)  # 32 angle cells cover 16 antennas
+    assert default_grid("fft", 300, 10) == (2048, 256)
+    with pytest.raises(ValueError, match="num_bins"):
+        default_grid("nomp", 0, 10)
+
+
+def test_nomp_recovers_a_long_code_and_a_large_array_on_its_default_grid(rng):
+    """L = 256, N = 16 is beyond the (128, 32) default: it grows (1024 x 32) instead of failing.
+    Noise-free, two targets: the refinement converges to 1e-6 cycles as at the paper's size."""
+    L2, N2, F = 256, 16, 20
+    code = random_code(rng, L2)
+    nu = np.stack([rng.uniform(0.05, 0.45, F), rng.uniform(0.55, 0.95, F)], -1)
+    u = rng.uniform(-0.9, 0.9, (F, 2))
+    amp = np.array([1.0, 0.6]) * np.exp(2j * np.pi * rng.random((F, 2)))
+    y = observe(nu / (B / L2), np.arcsin(u), amp, code, bandwidth_hz=B, num_antennas=N2, noise_var=0.0, rng=rng)
+    e = estimate(y, code, bandwidth_hz=B, num_targets=2, method="nomp")
+    np.testing.assert_allclose(e.delay_s * (B / L2), nu, atol=1e-6)
+    np.testing.assert_allclose(np.sin(e.doa_rad), u, atol=1e-6)

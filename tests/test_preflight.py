@@ -107,13 +107,17 @@ def test_one_antenna(tiny, tmp_path, capsys):
 
 
 def test_code_length_above_the_default_grid(tiny, tmp_path, capsys):
-    refused(["run", tiny, "--out", tmp_path / "out", "--set", "radar.code_length=200"], tmp_path, capsys,
-            "radar.code_length: 200 exceeds the nomp estimator's default grid", "localizer.grid")
-    # with a grid that is large enough it is accepted (checked without running SUMO)
+    # the default grid grows with the code (harness.localize.estimate.default_grid); only where
+    # the grown one is past the cells limit is the user asked for a grid
     from harness.config import load_scenario
 
+    sc = load_scenario(tiny, ["radar.code_length=200"])
+    assert sc.radar.code_length == 200 and sc.localizer.grid is None
+    refused(["run", tiny, "--out", tmp_path / "out", "--set", "radar.code_length=100000"], tmp_path, capsys,
+            "localizer.grid: not given, and the nomp default for (code_length, num_antennas) = (100000, 10)",
+            "262144 x 32")
     sc = load_scenario(tiny, ["radar.code_length=200", "localizer.grid=[256, 32]"])
-    assert sc.radar.code_length == 200
+    assert sc.localizer.grid == (256, 32)
 
 
 def test_out_is_an_existing_file(tiny, tmp_path, capsys):

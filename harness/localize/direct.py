@@ -54,7 +54,7 @@ import numpy as np
 
 from harness.localize import detect
 from harness.localize.detect import DEFAULT_PFA
-from harness.localize.estimate import (CFAR_BLOCK, DEFAULT_GRID, DEFAULT_MAX_TARGETS, GRID_CELLS, _Model,
+from harness.localize.estimate import (CFAR_BLOCK, DEFAULT_GRID, DEFAULT_MAX_TARGETS, default_grid, GRID_CELLS, _Model,
                                        _peak_offsets, _power, angle_dft, block_frames, detection_count,
                                        fit_group_frames, grid_fft)
 from harness.localize.parallel import peak_rss_mb
@@ -944,7 +944,8 @@ def direct_estimate(
     cfar, K = detection_count(detection, num_targets=num_targets, pfa=pfa, max_targets=max_targets)
     if pose is not None and not isinstance(pose, PoseUncertainty):
         raise TypeError(f"pose must be a PoseUncertainty or None, got {type(pose).__name__}")
-    m_tau, m_theta = DEFAULT_GRID["nomp"] if grid is None else (int(grid[0]), int(grid[1]))
+    m_tau, m_theta = (default_grid("nomp", max(y.shape[2] for y in ys), N) if grid is None
+                      else (int(grid[0]), int(grid[1])))
     if m_tau < max(y.shape[2] for y in ys) or m_theta < N:
         raise ValueError(f"grid (M_tau, M_theta) must be at least (L, N), got {(m_tau, m_theta)}")
     nv = np.ones((F, n_sys)) if noise_var is None else np.broadcast_to(np.asarray(noise_var, float), (F, n_sys))

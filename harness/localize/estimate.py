@@ -26,6 +26,7 @@ interpolated, and took 14 % of the time.)
 
 from __future__ import annotations
 
+import math
 import os
 import time
 from concurrent.futures import Executor
@@ -41,7 +42,7 @@ from harness.localize.parallel import map_blocks, peak_rss_mb, resolve_threads
 from harness.radar.signal import cis_powers, weighted_grams
 from harness.radar.waveform import code_spectrum
 
-__all__ = ["Estimates", "estimate", "ESTIMATORS", "DETECTIONS", "DEFAULT_GRID", "DEFAULT_MAX_TARGETS", "FRAME_BLOCK",
+__all__ = ["Estimates", "estimate", "ESTIMATORS", "DETECTIONS", "DEFAULT_GRID", "default_grid", "DEFAULT_MAX_TARGETS", "FRAME_BLOCK",
            "CFAR_BLOCK", "fit_group_frames",
            "block_frames"]
 
@@ -59,11 +60,30 @@ DEFAULT_MAX_TARGETS = 40
 #: Default (M_tau, M_theta) per estimator: the paper's fine grid; for nomp about 3x oversampled
 #: (L = 50, N = 10), which refines to the CRB as well as a fine grid does (README).
 DEFAULT_GRID: dict[str, tuple[int, int]] = {"fft": (256, 256), "nomp": (128, 32)}
+#: The (L, N) the default grids are sized for (the paper's code length and array).
+GRID_REFERENCE = (50, 10)
 #: Frames processed together: a block's arrays (a few MB) stay in cache, and results do not
 #: depend on it (every step is per frame).
 FRAME_BLOCK = 256
 #: Grid cells searched at a time (:func:`_grid_peaks`): 512 KiB of single-precision grid.
 GRID_CELLS = 2**16
+
+
+def default_grid(method: str, num_bins: int, num_antennas: int) -> tuple[int, int]:
+    """The search grid (M_tau, M_theta) an estimator uses when none is given, for L bins and N antennas.
+
+    :data:`DEFAULT_GRID` wherever it covers (L, N), as for every code and array it was chosen for.
+    An axis it does not cover is scaled by the power of two that keeps the oversampling the
+    default has at :data:`GRID_REFERENCE` (nomp, L = 256: 128 x 8 = 1024 delay cells, 4x).
+    """
+    if method not in DEFAULT_GRID:
+        raise ValueError(f"method must be one of {tuple(DEFAULT_GRID)}, got {method!r}")
+    out = []
+    for cells, size, ref in zip(DEFAULT_GRID[method], (int(num_bins), int(num_antennas)), GRID_REFERENCE):
+        if size < 1:
+            raise ValueError(f"num_bins and num_antennas must be positive, got {(num_bins, num_antennas)}")
+        out.append(cells if cells >= size else cells * 2 ** math.ceil(math.log2(size / ref)))
+    return out[0], out[1]
 
 
 @dataclass(frozen=True)
@@ -625,7 +645,7 @@ def estimate(
     if method not in ESTIMATORS:
         raise ValueError(f"method must be one of {ESTIMATORS}, got {method!r}")
     cfar, K = detection_count(detection, num_targets=num_targets, pfa=pfa, max_targets=max_targets)
-    m_tau, m_theta = DEFAULT_GRID[method] if grid is None else (int(grid[0]), int(grid[1]))
+    m_tau, m_theta = default_grid(method, L, N) if grid is None else (int(grid[0]), int(grid[1]))
     if m_tau < L or m_theta < N:
         raise ValueError(f"grid (M_tau, M_theta) must be at least (L, N) = ({L}, {N}), got {(m_tau, m_theta)}")
     df = bandwidth_hz / L

@@ -15,7 +15,7 @@ import numpy as np
 
 from harness.localize.associate import ASSOCIATIONS, COST_ASSOCIATIONS, associate
 from harness.localize.detect import DEFAULT_PFA
-from harness.localize.estimate import (DEFAULT_GRID, DEFAULT_MAX_TARGETS, DETECTIONS, ESTIMATORS, Estimates, _Model,
+from harness.localize.estimate import (DEFAULT_GRID, DEFAULT_MAX_TARGETS, default_grid, DETECTIONS, ESTIMATORS, Estimates, _Model,
                                        estimate)
 from harness.localize.parallel import map_blocks, resolve_threads
 from harness.localize.fuse import FUSIONS, GATE_CHI2, FusionInputs, fuse, pair_chi2, parameter_covariances
@@ -98,6 +98,11 @@ class LocalizerOptions:
     @property
     def resolved_grid(self) -> tuple[int, int]:
         return DEFAULT_GRID[self.estimator] if self.grid is None else tuple(self.grid)
+
+    def grid_for(self, num_bins: int, num_antennas: int) -> tuple[int, int]:
+        """The grid the estimator searches for L bins and N antennas: ``grid``, else its default
+        scaled to the data (:func:`harness.localize.estimate.default_grid`)."""
+        return default_grid(self.estimator, num_bins, num_antennas) if self.grid is None else tuple(self.grid)
 
 
 #: The paper's method: on-grid FFT at 256 x 256, exhaustive association, eq. (29) fusion.
