@@ -40,7 +40,7 @@ from harness.frames import FrameBatch, choose_egos, concatenate_frames, make_fra
 from harness.io.parquet import TableStreams, table_stream
 from harness.io.results import FRAME_COLUMNS, GOSPA_COLUMNS, TARGET_COLUMNS, CsvStream, write_json
 from harness.localize.direct import direct_block_frames, direct_task, search_folds
-from harness.localize.estimate import Estimates, block_frames, estimate_task
+from harness.localize.estimate import Estimates, block_frames, default_grid, estimate_task
 from harness.localize.parallel import WorkerMemory, peak_rss_mb, process_pool, resolve_workers, stop_pool
 from harness.localize.geometry import bistatic_location, mono_location
 from harness.localize.ghosts import (EchoPrior, bistatic_ghosts, joint_coincident, joint_duplicates, joint_fold_back,
@@ -252,8 +252,8 @@ def start_frames(batch: FrameBatch, *, scenario: Scenario, options: LocalizerOpt
         for (k, s_f), idx in _groups(k_union, batch.num_coops):
             if k == 0 or s_f == 0:
                 continue
-            step = direct_block_frames(int(k), 1 + s_f, detection=options.detection, grid=options.grid,
-                                       folds=folds)
+            step = direct_block_frames(int(k), 1 + s_f, detection=options.detection, folds=folds,
+                                       grid=options.grid or default_grid("nomp", L, radar.num_antennas))
             for i in range(0, idx.size, step):
                 f = idx[i : i + step]
                 tasks.append(("direct", "coop", f, int(k), (list(y_all[f, : 1 + s_f].swapaxes(0, 1)),
@@ -652,12 +652,20 @@ def _finish_detected(job: _Job, *, scenario: Scenario, options: LocalizerOptions
                ("coop", np.flatnonzero(has_coop), scene, coop_est)]
     ignore_xy = np.where(_beyond_range(batch, r_gate + c)[..., None], batch.target_xy_m, np.nan)
     pieces, sets = [], []
+    owners = {}  # mono and bi: the true target slot each estimate is a hit of, -1 if none
     for method, idx, vis_all, est_all in outputs:
         if idx.size == 0:
             continue
         vis, est_xy = vis_all[idx], est_all[idx]
         truth = np.where(vis[..., None], batch.target_xy_m[idx], np.nan)
         g = gospa(est_xy, truth, c=c, ignore_xy=ignore_xy[idx])
+        if method != "coop":
+            # -2: not scored (beyond the gate, or of a vehicle just beyond range), -1: false
+            owner = np.full(est_all.shape[:2], -2)
+            owner[idx] = np.where(g.false_est, -1, -2)
+            f_h, k_h = np.nonzero(vis & (g.index >= 0))
+            owner[idx[f_h], g.index[f_h, k_h]] = k_h
+            owners[method] = owner
         # the same sets in the ego's frame: estimates as the ego believes it, truth in its true frame
         bel_xy, bel_head = _believed_pose(batch, idx, np.full(idx.size, METHODS.index(method)), believed, options)
         true_frame = (batch.ego_xy_m[idx], batch.ego_heading_rad[idx])
@@ -675,6 +683,14 @@ def _finish_detected(job: _Job, *, scenario: Scenario, options: LocalizerOptions
         pieces.append((idx[fe], np.full(fe.size, m), K + j, est_xy[fe, j], np.full(fe.size, np.nan),
                        np.full(fe.size, "false")))
     job.set_rows = _gospa_rows(batch, sets, c)
+    if options.cooperative == "two_step" and len(owners) == 2 and owners["bi"].shape[1]:
+        # as with known counts (association_outcome), by the matching that scores the estimates:
+        # of the fused pairs whose two estimates are scored, those whose two are hits of one target
+        match = np.where(has_coop[:, None], loc.match, -1)
+        partner = np.take_along_axis(owners["bi"], np.maximum(match, 0), axis=1)
+        paired = (match >= 0) & (owners["mono"] >= -1) & (partner >= -1)
+        job.association[0] += int(paired.sum())
+        job.association[1] += int((paired & (owners["mono"] == partner) & (owners["mono"] >= 0)).sum())
     frame, meth, slot, est_xy, err, outcome = (np.concatenate([p[i] for p in pieces]) if pieces else np.empty(0)
                                                for i in range(6))
     frame, meth, slot = (np.asarray(x, dtype=np.int64) for x in (frame, meth, slot))

@@ -344,3 +344,16 @@ def test_every_method_is_scored_on_the_scene_and_within_the_gate(cfar_run, small
     # the same estimates, scored on fewer targets: bi's misses can only fall
     assert v[v.method == "bi"].missed.sum() <= g[g.method == "bi"].missed.sum()
 
+
+
+def test_association_correctness_is_reported_with_detected_counts(tmp_path):
+    """Two-step coop under CFAR (the default detection): the share of fused pairs whose two
+    estimates are hits of one true target is in summary.csv (it was NaN: only the known-count
+    path counted it). On this sparse grid scene wrong pairs are rare (1.0 at 40 s, 0.96 at
+    120 s when measured): at least 0.8. The single systems and the direct estimator have
+    no association: NaN."""
+    path = tmp_path / "two.yaml"
+    path.write_text(SMALL + "localizer: {cooperative: two_step}\n")
+    assert main(["run", str(path), "--out", str(tmp_path / "run"), "--quiet", "--workers", "1"]) == 0
+    s = pd.read_csv(tmp_path / "run" / "summary.csv").set_index("method").association_correct
+    assert 0.8 <= s["coop"] <= 1.0 and s[["mono", "bi"]].isna().all(), s
