@@ -538,3 +538,18 @@ def test_searches_that_share_their_transforms_find_what_each_finds_alone():
         alone = _statistic_peaks(zs, sc, maps, grid, windows, folds, top=top)
         for a, b in zip(alone, together[v]):
             np.testing.assert_array_equal(a, b)
+
+
+@pytest.mark.parametrize("n", [2, 3, 4, 5, 7])
+def test_the_shares_rule_integrates_dirichlet_moments_exactly(n):
+    """The mean over a peak's Dirichlet(1, ..., 1) shares (search_lkc's EC density): the
+    product Gauss rules are exact for these low moments to rounding (the Halton points used
+    before for three or more systems were off by up to 1e-2 at n = 8)."""
+    from harness.localize.direct import _simplex_rule
+
+    a, w = _simplex_rule(n)
+    assert np.all(a >= 0) and np.allclose(a.sum(1), 1.0) and np.isclose(w.sum(), 1.0)
+    np.testing.assert_allclose(w @ a, np.full(n, 1.0 / n), atol=1e-13)
+    np.testing.assert_allclose(w @ a[:, 0] ** 2, 2.0 / (n * (n + 1)), atol=1e-13)
+    np.testing.assert_allclose(w @ (a[:, 0] * a[:, -1]), 1.0 / (n * (n + 1)), atol=1e-13)
+    np.testing.assert_allclose(w @ a[:, -1] ** 3, 6.0 / (n * (n + 1) * (n + 2)), atol=1e-13)

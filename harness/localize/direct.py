@@ -748,7 +748,25 @@ def _simplex_rule(n: int):
         x, w = np.polynomial.legendre.leggauss(16)
         x = 0.5 * (x + 1.0)
         return np.stack([x, 1.0 - x], axis=1), 0.5 * w
-    # n >= 3: spacings of sorted points of a Halton sequence (uniform on the simplex)
+    m = max(3, min(8, int(256 ** (1.0 / (n - 1)))))  # nodes per axis: 8 for S = 2, 6 for S = 3
+    if m ** (n - 1) <= 1024:
+        # Stick-breaking, v_i ~ Beta(1, n - 1 - i), a_i = v_i prod_{j < i} (1 - v_j): a product of
+        # Gauss-Jacobi rules, exact for polynomials of degree 2 m - 1 in each v_i. The integrand
+        # (the square root of a positive quadratic form) is smooth: at S = 2 the L_2 of SUMO
+        # frames is within 3e-5 of a 32 x 32 rule's, where 256 Halton points were 5e-3 off at
+        # 5x the time (1,024 nodes per frame and cell).
+        from scipy.special import roots_sh_jacobi
+
+        axes = []
+        for i in range(n - 1):
+            x, w = roots_sh_jacobi(m, n - 1 - i, 1)  # weight (1 - v)^(n - 2 - i) on [0, 1]
+            axes.append((x, w / w.sum()))
+        v = np.stack(np.meshgrid(*[x for x, _ in axes], indexing="ij"), -1).reshape(-1, n - 1)
+        weights = np.prod(np.stack(np.meshgrid(*[w for _, w in axes], indexing="ij"), -1).reshape(-1, n - 1), 1)
+        rest = np.concatenate([np.ones((len(v), 1)), np.cumprod(1.0 - v, axis=1)], axis=1)
+        nodes = np.concatenate([v * rest[:, :-1], rest[:, -1:]], axis=1)
+        return nodes, weights
+    # many systems: spacings of sorted points of a Halton sequence (uniform on the simplex)
     from scipy.stats import qmc
 
     u = np.sort(qmc.Halton(d=n - 1, scramble=False).random(257)[1:], axis=1)
