@@ -300,7 +300,8 @@ class _Joint:
         for s, (a, b, ap, bl, qy, q, cost) in enumerate(terms):
             am = amp[:, s]
             w = self.weights[:, s]
-            M = _Model._normal(am, ap, bl).reshape(F, 4, K, 4, K) * w[:, None, None, None, None]
+            M = _Model._normal(am, ap, bl).reshape(F, 4, K, 4, K)
+            M *= w[:, None, None, None, None]  # in place: a copy of 16 K^2 doubles a frame otherwise
             q = q * w[:, None, None]
             # chain rule through (nu, u) = (nu_s(r, u), u): d nu / dr, d nu / du; d u / du = 1
             a_, b_ = dr[:, s], du[:, s]
@@ -334,8 +335,12 @@ class _Joint:
             return H.reshape(F, P * K, P * K), g.reshape(F, P * K)
         # offsets d = G theta (G at the current theta): contract their rows and columns with G
         nl, S, G = geo + 2, n_sys - 1, jac[2]
-        h_lt = np.einsum("fpisk,fskc->fpisc", H[:, :nl, :, nl:], G).reshape(F, nl * K, 3 * S)
-        h_tt = np.einsum("fskc,fsktl,ftld->fsctd", G, H[:, nl:, :, nl:], G).reshape(F, 3 * S, 3 * S)
+        # as batched matrix products (einsum's loops took a third of this function at K = 20, S = 2)
+        h_lt = np.swapaxes(np.transpose(H[:, :nl, :, nl:], (0, 3, 1, 2, 4)).reshape(F, S, nl * K, K) @ G, 1, 2)
+        h_lt = h_lt.reshape(F, nl * K, 3 * S)  # (f, p i, s c)
+        y_g = np.transpose(H[:, nl:, :, nl:], (0, 1, 3, 2, 4)) @ G[:, None]  # (f, s, t, k, d)
+        h_tt = np.swapaxes(G, 2, 3)[:, :, None] @ y_g  # (f, s, t, c, d)
+        h_tt = np.transpose(h_tt, (0, 1, 3, 2, 4)).reshape(F, 3 * S, 3 * S)
         g_t = np.einsum("fskc,fsk->fsc", G, g[:, nl:])
         # the prior's half Hessian and half negative gradient: scale theta^T S^-1 theta / 2
         half = 0.5 * self.prior_scale[:, None, None, None] * self.prec  # (F, S, 3, 3)
