@@ -65,22 +65,38 @@ def _iterparse(path: Path):
 
 
 @functools.lru_cache(maxsize=32)
-def _network_edges(path: str, _stamp: tuple[int, int]) -> frozenset[str]:
+def _network_edges(path: str, _stamp: tuple[int, int]) -> tuple[frozenset[str], frozenset[str]]:
+    """The edge ids, and the vehicle classes some lane of a non-internal edge allows."""
+    from harness.config import SUMO_VEHICLE_CLASSES
+
+    every = frozenset(SUMO_VEHICLE_CLASSES)
     edges: set[str] = set()
+    classes: set[str] = set()
     root = None
+    internal = False
     for _, el in _iterparse(Path(path)):
         if root is None:
             root = el.tag
             if root != "net":
                 raise _FileProblem(f"not a SUMO network: the root element is <{root}>, not <net>")
-        elif el.tag == "edge" and el.get("function") != "internal":
-            edges.add(el.get("id", ""))
+        elif el.tag == "edge":
+            internal = el.get("function") == "internal"
+            if not internal:
+                edges.add(el.get("id", ""))
+        elif el.tag == "lane" and not internal and not classes >= every:
+            allow, disallow = el.get("allow"), el.get("disallow")
+            if allow is not None:
+                classes.update(every if "all" in allow.split() else allow.split())
+            elif disallow is not None:
+                classes.update(() if "all" in disallow.split() else every - set(disallow.split()))
+            else:
+                classes.update(every)
         el.clear()
     if root is None:
         raise _FileProblem("empty file")
     if not edges:
         raise _FileProblem("the network has no edges")
-    return frozenset(edges)
+    return frozenset(edges), frozenset(classes)
 
 
 def _stamp(path: Path) -> tuple[int, int]:
@@ -94,6 +110,15 @@ def network_edges(path: str | os.PathLike) -> frozenset[str]:
     Parsed once per file version (size and modification time). Raises ``ValueError`` with
     a one-line reason.
     """
+    return _network_contents(path)[0]
+
+
+def network_vehicle_classes(path: str | os.PathLike) -> frozenset[str]:
+    """The vehicle classes some lane of a SUMO network allows (parsed with :func:`network_edges`)."""
+    return _network_contents(path)[1]
+
+
+def _network_contents(path) -> tuple[frozenset[str], frozenset[str]]:
     path = Path(path)
     try:
         return _network_edges(str(path), _stamp(path))
@@ -160,6 +185,12 @@ def check_scenario_files(scenario, *, source: str) -> None:
     except ValueError as exc:
         raise ConfigError(f"{source}: network.file: {net}: {exc}") from None
     if scenario.demand.kind != "routes":
+        # randomTrips.py only said "Trips couldn't be generated as requested" (a rail network)
+        vclass, allowed = scenario.demand.vehicle_class, network_vehicle_classes(net)
+        if vclass not in allowed:
+            shown = ", ".join(sorted(allowed)[:8]) + (", ..." if len(allowed) > 8 else "") or "none"
+            raise ConfigError(f"{source}: demand.vehicle_class: no lane of the network {Path(net).name} allows "
+                              f"{vclass!r} (its lanes allow: {shown}); choose one of those, or another network")
         return
     for i, ref in enumerate(scenario.demand.route_files):
         key = f"demand.route_files[{i}]"

@@ -344,3 +344,22 @@ def test_a_file_too_large_to_be_a_scenario_is_refused_unread(tmp_path, capsys):
     big = tmp_path / "big.yaml"
     big.write_text("# " + "x" * 1_000_000 + "\n")
     refused(["run", big, "--check"], tmp_path, capsys, "more than 1,000,000 bytes: not a scenario file")
+
+
+def test_a_network_whose_lanes_do_not_allow_the_vehicle_class(tmp_path, capsys):
+    # a rail network with the default passenger demand: randomTrips.py failed with "Trips
+    # couldn't be generated as requested"; now named before anything runs
+    net = tmp_path / "rail.net.xml"
+    net.write_text('<net><edge id="a"><lane id="a_0" allow="rail" length="100"/></edge>'
+                   '<edge id=":j_0" function="internal"><lane id=":j_0_0" length="1"/></edge>'
+                   '<edge id="b"><lane id="b_0" disallow="all" length="100"/></edge></net>')
+    p = tmp_path / "rail.yaml"
+    p.write_text(TINY.replace(str(GRID), str(net)))
+    refused(["run", p, "--out", tmp_path / "out"], tmp_path, capsys,
+            "demand.vehicle_class: no lane of the network rail.net.xml allows 'passenger' (its lanes allow: rail)")
+    # the class the lanes allow passes this check (the internal edge's unrestricted lane does not count)
+    from harness.config import load_scenario
+    from harness.preflight import check_scenario_files, network_vehicle_classes
+
+    assert network_vehicle_classes(net) == {"rail"}
+    check_scenario_files(load_scenario(p, ["demand.vehicle_class=rail"]), source=str(p))
