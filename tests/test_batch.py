@@ -293,9 +293,10 @@ def test_dask_cluster_same_bytes_as_local_pool(local_batch, scenarios, dask_clus
 
 
 def _bad_network_scenarios(d: Path) -> list[Path]:
-    """A network file that exists but is no SUMO network, with random trips (randomTrips
-    fails) and with a route file (libsumo dies with SIGSEGV on it, SUMO 1.28)."""
-    (d / "bad.net.xml").write_text('<net><edge id="e"/></net>\n')
+    """A network file that exists but is no SUMO network (one edge, one unrestricted lane, no
+    junctions: it passes the preflight's checks), with random trips (randomTrips fails) and
+    with a route file (libsumo dies with SIGSEGV on it, SUMO 1.28)."""
+    (d / "bad.net.xml").write_text('<net><edge id="e"><lane id="e_0" length="10"/></edge></net>\n')
     (d / "bad.rou.xml").write_text('<routes><vehicle id="v" depart="0"><route edges="e"/></vehicle></routes>\n')
     (d / "trips.yaml").write_text(TINY.format(name="badtrips", net=d / "bad.net.xml"))
     (d / "routes.yaml").write_text(TINY.format(name="badroutes", net=d / "bad.net.xml")
