@@ -54,9 +54,9 @@ import numpy as np
 
 from harness.localize import detect
 from harness.localize.detect import DEFAULT_PFA
-from harness.localize.estimate import (CFAR_BLOCK, DEFAULT_GRID, DEFAULT_MAX_TARGETS, default_grid, GRID_CELLS, _Model,
-                                       _peak_offsets, _power, angle_dft, block_frames, detection_count,
-                                       fit_group_frames, grid_fft)
+from harness.localize.estimate import (CFAR_BLOCK, DEFAULT_GRID, DEFAULT_MAX_TARGETS, GRID_CELLS, _Model,
+                                       _peak_offsets, _power, angle_dft, block_frames, default_grid,
+                                       detection_count, fit_group_frames, grid_fft)
 from harness.localize.parallel import peak_rss_mb
 from harness.localize.geometry import radar_to_world, world_to_radar
 from harness.radar.signal import cis_powers, weighted_grams

@@ -42,9 +42,8 @@ from harness.localize.parallel import map_blocks, peak_rss_mb, resolve_threads
 from harness.radar.signal import cis_powers, weighted_grams
 from harness.radar.waveform import code_spectrum
 
-__all__ = ["Estimates", "estimate", "ESTIMATORS", "DETECTIONS", "DEFAULT_GRID", "default_grid", "DEFAULT_MAX_TARGETS", "FRAME_BLOCK",
-           "CFAR_BLOCK", "fit_group_frames",
-           "block_frames"]
+__all__ = ["Estimates", "estimate", "ESTIMATORS", "DETECTIONS", "DEFAULT_GRID", "default_grid", "DEFAULT_MAX_TARGETS",
+           "FRAME_BLOCK", "CFAR_BLOCK", "fit_group_frames", "block_frames"]
 
 EstimatorName = Literal["fft", "nomp"]
 ESTIMATORS: tuple[str, ...] = ("fft", "nomp")

@@ -15,8 +15,8 @@ import numpy as np
 
 from harness.localize.associate import ASSOCIATIONS, COST_ASSOCIATIONS, associate
 from harness.localize.detect import DEFAULT_PFA
-from harness.localize.estimate import (DEFAULT_GRID, DEFAULT_MAX_TARGETS, default_grid, DETECTIONS, ESTIMATORS, Estimates, _Model,
-                                       estimate)
+from harness.localize.estimate import (DEFAULT_GRID, DEFAULT_MAX_TARGETS, DETECTIONS, ESTIMATORS, Estimates, _Model,
+                                       default_grid, estimate)
 from harness.localize.parallel import map_blocks, resolve_threads
 from harness.localize.fuse import FUSIONS, GATE_CHI2, FusionInputs, fuse, pair_chi2, parameter_covariances
 from harness.localize.geometry import bistatic_location, mono_location
