@@ -15,7 +15,7 @@ import numpy as np
 
 from harness.localize.associate import ASSOCIATIONS, COST_ASSOCIATIONS, associate
 from harness.localize.detect import DEFAULT_PFA
-from harness.localize.estimate import (DEFAULT_GRID, DEFAULT_MAX_TARGETS, DETECTIONS, ESTIMATORS, Estimates, _Model,
+from harness.localize.estimate import (DEFAULT_MAX_TARGETS, DETECTIONS, ESTIMATORS, Estimates, _Model,
                                        default_grid, estimate)
 from harness.localize.parallel import map_blocks, resolve_threads
 from harness.localize.fuse import FUSIONS, GATE_CHI2, FusionInputs, fuse, pair_chi2, parameter_covariances
@@ -94,10 +94,6 @@ class LocalizerOptions:
         ):
             if value not in known:
                 raise ValueError(f"unknown {name} {value!r}; known: {', '.join(known)}")
-
-    @property
-    def resolved_grid(self) -> tuple[int, int]:
-        return DEFAULT_GRID[self.estimator] if self.grid is None else tuple(self.grid)
 
     def grid_for(self, num_bins: int, num_antennas: int) -> tuple[int, int]:
         """The grid the estimator searches for L bins and N antennas: ``grid``, else its default
