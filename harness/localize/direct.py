@@ -293,10 +293,23 @@ class _Joint:
         """
         dr, du = jac[:2]
         F, n_sys, K = amp.shape
-        geo = 2 * n_sys  # index of r; u is geo + 1, offset d_s is geo + 1 + s
-        P = geo + 2 + (n_sys - 1 if self.fits_offsets else 0)
-        H = np.zeros((F, P, K, P, K))
-        g = np.zeros((F, P, K))
+        geo = 2 * n_sys  # index of r; u is geo + 1
+        nl = geo + 2
+        S = n_sys - 1 if self.fits_offsets else 0
+        n = nl * K + 3 * S
+        # The (amplitude, geometry) block is built in place in the returned matrix, through a
+        # view of it (F, nl, K, nl, K); the per-target offsets d_s only where the contraction
+        # with G reads them: their columns and their own blocks (their rows are transposes).
+        out = np.empty((F, n, n))
+        st = out.strides
+        H = np.lib.stride_tricks.as_strided(out, shape=(F, nl, K, nl, K),
+                                            strides=(st[0], K * st[1], st[1], K * st[2], st[2]))
+        H[...] = 0.0
+        g = np.zeros((F, nl, K))
+        if S:
+            h_d = np.zeros((F, nl, K, S, K))  # (amplitude, geometry) rows, offset columns
+            h_dd = np.zeros((F, S, K, S, K))  # offsets with offsets: one system's with its own only
+            g_d = np.zeros((F, S, K))
         for s, (a, b, ap, bl, qy, q, cost) in enumerate(terms):
             am = amp[:, s]
             w = self.weights[:, s]
@@ -320,40 +333,36 @@ class _Joint:
             g[:, i], g[:, i + 1] = q[:, 0].real, q[:, 0].imag
             g[:, geo] += dr[:, s] * g_nu
             g[:, geo + 1] += du[:, s] * g_nu - (am.conj() * q[:, 2]).imag
-            if s and self.fits_offsets:
-                jd = geo + 1 + s
-                H[:, i:i + 2, :, jd] = m_an
-                H[:, jd, :, jd] = m_nn
-                H[:, geo, :, jd] = ai * m_nn
-                H[:, geo + 1, :, jd] = bi * m_nn + m_un
-                H[:, jd, :, geo] = np.swapaxes(H[:, geo, :, jd], 1, 2)
-                H[:, jd, :, geo + 1] = np.swapaxes(H[:, geo + 1, :, jd], 1, 2)
-                g[:, jd] = g_nu
+            if s and S:
+                # an offset enters its system's delay with derivative 1: its rows are that
+                # system's delay rows
+                h_d[:, i:i + 2, :, s - 1] = m_an
+                h_dd[:, s - 1, :, s - 1] = m_nn
+                h_d[:, geo, :, s - 1] = ai * m_nn
+                h_d[:, geo + 1, :, s - 1] = bi * m_nn + m_un
+                g_d[:, s - 1] = g_nu
         # the lower geometry-amplitude blocks are the upper ones' transposes
         H[:, geo:, :, :geo] = np.transpose(H[:, :geo, :, geo:], (0, 3, 4, 1, 2))
-        if not self.fits_offsets:
-            return H.reshape(F, P * K, P * K), g.reshape(F, P * K)
+        if not S:
+            return out, g.reshape(F, nl * K)
         # offsets d = G theta (G at the current theta): contract their rows and columns with G
-        nl, S, G = geo + 2, n_sys - 1, jac[2]
+        G = jac[2]
         # as batched matrix products (einsum's loops took a third of this function at K = 20, S = 2)
-        h_lt = np.swapaxes(np.transpose(H[:, :nl, :, nl:], (0, 3, 1, 2, 4)).reshape(F, S, nl * K, K) @ G, 1, 2)
+        h_lt = np.swapaxes(np.transpose(h_d, (0, 3, 1, 2, 4)).reshape(F, S, nl * K, K) @ G, 1, 2)
         h_lt = h_lt.reshape(F, nl * K, 3 * S)  # (f, p i, s c)
-        y_g = np.transpose(H[:, nl:, :, nl:], (0, 1, 3, 2, 4)) @ G[:, None]  # (f, s, t, k, d)
+        y_g = np.transpose(h_dd, (0, 1, 3, 2, 4)) @ G[:, None]  # (f, s, t, k, d)
         h_tt = np.swapaxes(G, 2, 3)[:, :, None] @ y_g  # (f, s, t, c, d)
         h_tt = np.transpose(h_tt, (0, 1, 3, 2, 4)).reshape(F, 3 * S, 3 * S)
-        g_t = np.einsum("fskc,fsk->fsc", G, g[:, nl:])
+        g_t = np.einsum("fskc,fsk->fsc", G, g_d)
         # the prior's half Hessian and half negative gradient: scale theta^T S^-1 theta / 2
         half = 0.5 * self.prior_scale[:, None, None, None] * self.prec  # (F, S, 3, 3)
         for s in range(S):
             h_tt[:, 3 * s:3 * s + 3, 3 * s:3 * s + 3] += half[:, s]
         g_t = g_t - np.einsum("fscd,fsd->fsc", half, theta)
-        n = nl * K + 3 * S
-        out = np.empty((F, n, n))
-        out[:, :nl * K, :nl * K] = H[:, :nl, :, :nl].reshape(F, nl * K, nl * K)
         out[:, :nl * K, nl * K:] = h_lt
         out[:, nl * K:, :nl * K] = np.swapaxes(h_lt, 1, 2)
         out[:, nl * K:, nl * K:] = h_tt
-        return out, np.concatenate([g[:, :nl].reshape(F, nl * K), g_t.reshape(F, 3 * S)], axis=1)
+        return out, np.concatenate([g.reshape(F, nl * K), g_t.reshape(F, 3 * S)], axis=1)
 
     def lm(self, r, u, amp, theta, *, iterations: int, rtol: float = 1e-5):
         """Levenberg-Marquardt on all K locations, amplitudes (and offsets) of every frame.
