@@ -64,6 +64,7 @@ def localize_files(files, *, options: LocalizerOptions = LocalizerOptions(), out
     UserError
         One line naming the file and the key (or ``--grid``, ``--max-targets``).
     """
+    from harness.config import grid_cells_problem
     from harness.errors import UserError
     from harness.io.atomic import atomic_path
 
@@ -81,8 +82,6 @@ def localize_files(files, *, options: LocalizerOptions = LocalizerOptions(), out
         if m_tau < max(l, l_bi) or m_theta < n:
             raise UserError(f"{name}: --grid {m_tau} {m_theta} is smaller than the observation (L, N) = "
                             f"({max(l, l_bi)}, {n}); give at least --grid {max(m_tau, l, l_bi)} {max(m_theta, n)}")
-        from harness.config import grid_cells_problem
-
         if options.grid is None and grid_cells_problem((m_tau, m_theta)):
             # the default grows with the observation; past the limit the user chooses
             raise UserError(f"{name}: the default grid for (L, N) = ({max(l, l_bi)}, {n}), {m_tau} x {m_theta}: "

@@ -308,9 +308,19 @@ def association_outcome(b: FrameBatch, loc) -> tuple[int, int]:
         ok = match >= 0
         owner[rows[ok], match[ok]] = slots[ok]
         owners.append(owner)
-    paired = loc.match >= 0
-    partner = np.take_along_axis(owners[1], np.maximum(loc.match, 0), axis=1)
-    return int(paired.sum()), int((paired & (owners[0] == partner) & (owners[0] >= 0)).sum())
+    return _pairs_of_one_target(owners[0], owners[1], loc.match)
+
+
+def _pairs_of_one_target(owner_mono, owner_bi, match) -> tuple[int, int]:
+    """Fused pairs whose two estimates are scored, and those of them whose two estimates are
+    hits of one true target. ``owner_*`` (F, K_s): the true target slot each estimate is a hit
+    of, -1 for a false estimate, -2 for one not scored; ``match`` (F, K_mono) the bi-static
+    index paired with each mono-static estimate, -1 if none."""
+    if owner_bi.shape[1] == 0:
+        return 0, 0
+    partner = np.take_along_axis(owner_bi, np.maximum(match, 0), axis=1)
+    paired = (match >= 0) & (owner_mono >= -1) & (partner >= -1)
+    return int(paired.sum()), int((paired & (owner_mono == partner) & (owner_mono >= 0)).sum())
 
 
 def _relative_error(batch: FrameBatch, frame, est_xy, true_xy, believed) -> np.ndarray:
@@ -683,14 +693,11 @@ def _finish_detected(job: _Job, *, scenario: Scenario, options: LocalizerOptions
         pieces.append((idx[fe], np.full(fe.size, m), K + j, est_xy[fe, j], np.full(fe.size, np.nan),
                        np.full(fe.size, "false")))
     job.set_rows = _gospa_rows(batch, sets, c)
-    if options.cooperative == "two_step" and len(owners) == 2 and owners["bi"].shape[1]:
-        # as with known counts (association_outcome), by the matching that scores the estimates:
-        # of the fused pairs whose two estimates are scored, those whose two are hits of one target
-        match = np.where(has_coop[:, None], loc.match, -1)
-        partner = np.take_along_axis(owners["bi"], np.maximum(match, 0), axis=1)
-        paired = (match >= 0) & (owners["mono"] >= -1) & (partner >= -1)
-        job.association[0] += int(paired.sum())
-        job.association[1] += int((paired & (owners["mono"] == partner) & (owners["mono"] >= 0)).sum())
+    if options.cooperative == "two_step" and len(owners) == 2:
+        # as with known counts (association_outcome), by the matching that scores the estimates
+        pairs, correct = _pairs_of_one_target(owners["mono"], owners["bi"], np.where(has_coop[:, None], loc.match, -1))
+        job.association[0] += pairs
+        job.association[1] += correct
     frame, meth, slot, est_xy, err, outcome = (np.concatenate([p[i] for p in pieces]) if pieces else np.empty(0)
                                                for i in range(6))
     frame, meth, slot = (np.asarray(x, dtype=np.int64) for x in (frame, meth, slot))
