@@ -540,6 +540,45 @@ def test_searches_that_share_their_transforms_find_what_each_finds_alone():
             np.testing.assert_array_equal(a, b)
 
 
+@pytest.mark.parametrize("with_shift", [False, True])
+def test_searches_of_kept_grids_find_what_a_fresh_search_finds(with_shift):
+    # A frame about to stop searches the residuals its last search transformed: that search
+    # keeps its power grids (``keep``, unweighted, after the delay windows) and the later one
+    # reads the rows of the frames it needs (``kept``). Peaks and sub-cell offsets must be
+    # those of transforming again, bit for bit, and the keeping search's own peaks unchanged.
+    from harness.localize.direct import _bi_cell_maps, _statistic_peaks
+    from harness.radar.waveform import SPEED_OF_LIGHT_M_S
+
+    rng = np.random.default_rng(9)
+    F, grid, folds = 12, (64, 32), 2
+    zs = [(rng.standard_normal((F, N, L)) + 1j * rng.standard_normal((F, N, L))).astype(np.complex64)
+          for _ in range(3)]
+    df = np.array([BW / L] * 3)
+    dr_m = SPEED_OF_LIGHT_M_S / (2.0 * df[0] * grid[0])
+    q = np.tile([[[30.0, 0.0], [-10.0, 20.0]]], (F, 1, 1))
+    maps = _bi_cell_maps(q, df, grid, dr_m, folds)
+    windows = rng.integers(0, 3, size=(F, 2))
+    # the first search's weights, one system's decades below (single precision takes it as 0)
+    first = rng.random((F, 3)) + 0.1
+    first[:, 2] *= 1e-60
+    grids = [np.full((F + 3, grid[0] * grid[1]), np.nan, np.float32) for _ in zs]
+    plain = _statistic_peaks(zs, first, maps, grid, windows, folds, with_shift=with_shift)
+    kept_peaks = _statistic_peaks(zs, first, maps, grid, windows, folds, with_shift=with_shift, keep=grids)
+    for a, b in zip(plain, kept_peaks):
+        np.testing.assert_array_equal(a, b)
+    idx = np.array([1, 4, 5, 11])
+    looks = [rng.random((idx.size, 3)) + 0.1, np.tile([0.0, 0.0, 1.0], (idx.size, 1)),
+             np.tile([1.0, 0.0, 0.0], (idx.size, 1))]
+    tops = [0, 0, 4]
+    sub = [z[idx] for z in zs]
+    fresh = _statistic_peaks(sub, np.stack(looks, axis=1), maps, grid, windows[idx], folds, rows=idx, top=tops)
+    again = _statistic_peaks(sub, np.stack(looks, axis=1), maps, grid, windows[idx], folds, rows=idx, top=tops,
+                             kept=(grids, idx))
+    for v in range(len(looks)):
+        for a, b in zip(fresh[v], again[v]):
+            np.testing.assert_array_equal(a, b)
+
+
 @pytest.mark.parametrize("n", [2, 3, 4, 5, 7])
 def test_the_shares_rule_integrates_dirichlet_moments_exactly(n):
     """The mean over a peak's Dirichlet(1, ..., 1) shares (search_lkc's EC density): the

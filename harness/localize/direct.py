@@ -552,7 +552,7 @@ def _max_along_delay(pw, m_tau, windows, *, with_shift: bool = False):
 
 
 def _statistic_peaks(zs, scales, maps, grid, windows=None, folds: int = 1, *, rows=None, with_shift: bool = False,
-                     top=0):
+                     top=0, keep=None, kept=None):
     """Peak of the combined statistic T(r, u) per frame, with sub-cell offsets.
 
     ``zs`` de-spread residuals per system (F, N, L_s); ``scales`` (F, S + 1) the weight of
@@ -572,6 +572,10 @@ def _statistic_peaks(zs, scales, maps, grid, windows=None, folds: int = 1, *, ro
 
     Several searches of the same residuals (W weightings, ``scales`` (F, W, S + 1), ``top``
     one per weighting) share each system's transforms: a list of W such pairs is returned.
+
+    ``keep``, a list of one float32 array (>= F, M_theta M_tau) per system, receives each system's unweighted power grids (after the offset windows), frame i in
+    row i; ``kept = (keep, idx)`` searches those of rows ``idx`` (F,) instead of transforming
+    ``zs`` again (a later search of the same residuals; the same values as computing them).
     """
     F = zs[0].shape[0]
     m_tau, m_theta = grid
@@ -594,6 +598,8 @@ def _statistic_peaks(zs, scales, maps, grid, windows=None, folds: int = 1, *, ro
     # decades apart stay inside single precision (the data are at unit RMS, direct_estimate).
     scales = (scales / np.max(scales, axis=2, keepdims=True)).astype(np.float32)
     used = np.any(scales != 0, axis=(0, 1))  # systems some search weighs
+    if keep is not None:  # a later search may weigh any system
+        used[:] = True
     rows = np.arange(F) if rows is None else np.asarray(rows)
     dft = angle_dft(zs[0].shape[1], m_theta)
     for s0 in range(0, F, chunk):
@@ -607,10 +613,20 @@ def _statistic_peaks(zs, scales, maps, grid, windows=None, folds: int = 1, *, ro
             if not used[s]:
                 powers.append(None)
                 continue
+            if kept is not None:  # rows of an earlier search's grids (gathered: a copy)
+                powers.append(kept[0][s][kept[1][sl]])
+                continue
             g = grid_fft(z[sl], m_tau, dft).reshape(n, -1)
             pw = g.real**2
             pw += g.imag**2
-            if n_look == 1:  # one search: weighted in place (a positive weight commutes with the maximum)
+            if keep is not None:
+                # unweighted (a positive weight commutes with the maximum over the windows,
+                # to the bit: rounding is monotonic)
+                keep[s][sl] = pw if s == 0 or windows is None else _max_along_delay(pw, m_tau, windows[sl, s - 1])
+                if not with_shift:  # (the shifts' ties are those of the weighted grid)
+                    powers.append(keep[s][sl] * scales[sl, 0, s, None] if n_look == 1 else keep[s][sl])
+                    continue
+            if n_look == 1:  # one search: weighted in place
                 pw *= scales[sl, 0, s, None]
             if s > 0 and windows is not None:
                 if with_shift:
@@ -1200,6 +1216,8 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
     res = list(ys)  # their residuals, not de-spread
 
     w_used = joint.weights.copy()  # the weights of each frame's last fit
+    # each system's power grids of the latest search, row i for frame act[i] (CFAR only)
+    grids = [np.empty((F, m_theta * m_tau), np.float32) for _ in ys] if eta is not None else None
 
     def last_fit(idx, n, noise_n):
         """The last fit (max_iterations) of frames ``idx`` that stop with n targets, weighted
@@ -1216,12 +1234,14 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
     for k in range(K):
         res_z = [m.s.conj()[:, None, :] * y for y, m in zip(res, cur.models)]
         warm = k == 0 and cur.fits_offsets and windows.max(initial=0) > 0
+        # the search's power grids are kept for the searches before a frame stops (below)
+        keep = grids if eta is not None else None
         if warm:
             i_r, i_t, i_s = _statistic_peaks(res_z, cur.weights / norms[act], maps, grid, windows[act], folds,
-                                             rows=at[act], with_shift=True)
+                                             rows=at[act], with_shift=True, keep=keep)
         else:
             i_r, i_t = _statistic_peaks(res_z, cur.weights / norms[act], maps, grid, windows[act], folds,
-                                        rows=at[act])
+                                        rows=at[act], keep=keep)
         rc, uc = _to_params(i_r, i_t, folds * m_tau, m_theta, dr_m)  # (F, folds): each fold's peak
         if folds > 1:  # and each peak's alias in the nearest fold
             rc = np.concatenate([rc, np.mod(rc, dr_m * m_tau)], axis=1)
@@ -1319,7 +1339,7 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
                 if specs:
                     found = _statistic_peaks([z[pend] for z in res_z], np.stack([w for _, w, _ in specs], axis=1),
                                              maps, grid, windows[act[pend]], folds, rows=at[act[pend]],
-                                             top=[t for _, _, t in specs])
+                                             top=[t for _, _, t in specs], kept=(grids, pend))
 
             def take(idx, r_, u_, a_):
                 """Frames ``idx`` (of ``act``) detect (r_, u_) with amplitudes a_."""
