@@ -266,7 +266,8 @@ def start_frames(batch: FrameBatch, *, scenario: Scenario, options: LocalizerOpt
     if cfar:
         fixed.update(detection="cfar", pfa=options.pfa, max_targets=options.max_targets)
     # the joint fit trusts each bi-static delay as far as the reported geometry and clock allow
-    fixed_direct = dict(bandwidth_hz=bw, grid=options.grid, pose=PoseUncertainty.from_config(scenario.pose))
+    fixed_direct = dict(bandwidth_hz=bw, grid=options.grid, pose=PoseUncertainty.from_config(scenario.pose),
+                        max_doa_rad=np.radians(scenario.radar.fov_deg) / 2)  # echoes come from the field of view only
     if cfar:  # K of a direct task is then the cap
         # Searched out to the farthest echo: where a cooperator sees a folded echo, the systems
         # together place it beyond max_range_m (dropped from the sets) instead of as a ghost.

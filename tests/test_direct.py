@@ -373,6 +373,29 @@ def test_a_target_near_endfire_is_placed_on_its_own_side(angle_deg):
     assert (est.count - near).mean() <= 0.1  # no mirror-side estimate beside it
 
 
+def test_the_search_finds_no_peak_outside_the_field_of_view():
+    # The scene sends no echo from outside the field of view; near endfire a location's
+    # steering vector is within a beamwidth of its mirror's, so peaks there are aliases and
+    # the search must not start a detection at one (junction, 170 deg: 63 of coop's 443
+    # false estimates lay outside). A tone at the grid's endfire row (u = 1): unrestricted,
+    # the peak is there; with |u| <= 0.95 it is the edge row (u = 0.9375), placed between
+    # cells towards the true maximum (the edge's neighbours still place a peak).
+    from harness.localize.direct import _statistic_peaks, _to_params
+
+    F, grid = 3, (64, 32)
+    m_tau, m_theta = grid
+    z = np.zeros((F, N, L), complex)
+    z[:, :, 7] = (-1.0) ** np.arange(N)  # DFT bin M_theta / 2 of the antennas: u = 1
+    _, u_free = _to_params(0, _statistic_peaks([z], np.ones((F, 1)), [], grid)[1], 1, m_theta, 1.0)
+    assert np.all(np.abs(u_free) > 0.99), u_free
+    i_r, i_t = _statistic_peaks([z], np.ones((F, 1)), [], grid, u_max=0.95)
+    _, u_fov = _to_params(0, i_t, 1, m_theta, 1.0)
+    assert np.all((np.abs(u_fov) > 1.0 - 2.0 / m_theta) & (np.abs(u_fov) < 0.99)), u_fov
+    with pytest.raises(ValueError, match="max_doa_rad"):
+        direct_estimate([z, z], [np.ones(L), np.ones(L)], bandwidth_hz=BW, radar_xy=np.zeros(2),
+                        coop_xy=np.array([[8.0, -12.0]]), max_doa_rad=2.0, num_targets=1)
+
+
 def _replay_frame(name):
     """A real frame saved from ``harness run`` (``tests/data/<name>``) through the default joint
     estimator as the run calls it (CFAR at 1e-3, the pose it was drawn with, 150 m of echoes):

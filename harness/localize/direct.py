@@ -212,8 +212,9 @@ class _Joint:
     each discard that target's bi-static range.
     """
 
-    def __init__(self, zs, yys, models, q, df, weights, pose=None, prior_scale=None):
+    def __init__(self, zs, yys, models, q, df, weights, pose=None, prior_scale=None, u_max=1.0):
         self.zs, self.yys, self.models, self.q, self.df = zs, yys, models, q, df
+        self.u_max = u_max  # the field of view searched, |sin DOA| <= u_max (the fit is free)
         self.weights = weights  # (F, S + 1): 1 / noise variance of each system
         self.pose = pose if pose is not None and len(models) > 1 and not pose.is_zero else None
         self.prior_scale = np.ones(len(q)) if prior_scale is None else prior_scale
@@ -226,7 +227,7 @@ class _Joint:
     def take(self, idx) -> "_Joint":
         j = _Joint([z[idx] for z in self.zs], [yy[idx] for yy in self.yys],
                    [m.take(idx) for m in self.models], self.q[idx], self.df, self.weights[idx], self.pose,
-                   self.prior_scale[idx])
+                   self.prior_scale[idx], self.u_max)
         j.prec = None if self.prec is None else self.prec[idx]
         return j
 
@@ -552,7 +553,7 @@ def _max_along_delay(pw, m_tau, windows, *, with_shift: bool = False):
 
 
 def _statistic_peaks(zs, scales, maps, grid, windows=None, folds: int = 1, *, rows=None, with_shift: bool = False,
-                     top=0, keep=None, kept=None):
+                     top=0, keep=None, kept=None, u_max: float = 1.0):
     """Peak of the combined statistic T(r, u) per frame, with sub-cell offsets.
 
     ``zs`` de-spread residuals per system (F, N, L_s); ``scales`` (F, S + 1) the weight of
@@ -573,9 +574,12 @@ def _statistic_peaks(zs, scales, maps, grid, windows=None, folds: int = 1, *, ro
     Several searches of the same residuals (W weightings, ``scales`` (F, W, S + 1), ``top``
     one per weighting) share each system's transforms: a list of W such pairs is returned.
 
-    ``keep``, a list of one float32 array (>= F, M_theta M_tau) per system, receives each system's unweighted power grids (after the offset windows), frame i in
-    row i; ``kept = (keep, idx)`` searches those of rows ``idx`` (F,) instead of transforming
-    ``zs`` again (a later search of the same residuals; the same values as computing them).
+    ``keep``, a list of one float32 array (>= F, M_theta M_tau) per system, receives each
+    system's unweighted power grids (after the offset windows), frame i in row i;
+    ``kept = (keep, idx)`` searches those of rows ``idx`` (F,) instead of transforming ``zs``
+    again (a later search of the same residuals; the same values as computing them).
+    ``u_max`` < 1: no peak at an angle cell with ``|u| > u_max`` (the field of view); those
+    cells still place an edge cell's peak between cells.
     """
     F = zs[0].shape[0]
     m_tau, m_theta = grid
@@ -602,6 +606,10 @@ def _statistic_peaks(zs, scales, maps, grid, windows=None, folds: int = 1, *, ro
         used[:] = True
     rows = np.arange(F) if rows is None else np.asarray(rows)
     dft = angle_dft(zs[0].shape[1], m_theta)
+    blind = None  # the angle rows outside the field of view
+    if u_max < 1.0:
+        blind = np.flatnonzero(np.abs(_to_params(0, np.arange(m_theta), 1, m_theta, 1.0)[1]) > u_max)
+        blind = blind if blind.size else None
     for s0 in range(0, F, chunk):
         sl = slice(s0, min(F, s0 + chunk))
         n = sl.stop - sl.start
@@ -672,6 +680,12 @@ def _statistic_peaks(zs, scales, maps, grid, windows=None, folds: int = 1, *, ro
                     total[..., 0] = mono[..., 0]
                     total[..., 1:] = mono[..., :0:-1]
                 total = total.reshape(n, -1)
+            if blind is not None:
+                # no peak outside the field of view; its cells still place a peak at the edge
+                # between cells (left out there too, the edge's targets start off their lobes:
+                # default scenario, 13 % more false estimates)
+                seen = total.reshape(n, m_theta, m_r)[:, blind].copy()
+                total.reshape(n, m_theta, m_r)[:, blind] = 0.0
             if tops[v]:
                 g = total.reshape(n, m_theta, m_r)
                 up, down = np.roll(g, 1, axis=1), np.roll(g, -1, axis=1)
@@ -690,6 +704,8 @@ def _statistic_peaks(zs, scales, maps, grid, windows=None, folds: int = 1, *, ro
                 it = np.argmax(np.take_along_axis(by_fold, in_row[..., None], axis=3)[..., 0], axis=1)  # (n, folds)
                 ir = np.take_along_axis(in_row, it[:, None, :], axis=1)[:, 0] + np.arange(folds) * m_tau
                 flat = it * m_r + ir
+            if blind is not None:
+                total.reshape(n, m_theta, m_r)[:, blind] = seen
             nb = np.stack([flat, ((it - 1) % m_theta) * m_r + ir, ((it + 1) % m_theta) * m_r + ir,
                            it * m_r + np.maximum(ir - 1, 0), it * m_r + np.minimum(ir + 1, m_r - 1)], axis=2)
             vals[v][sl] = np.take_along_axis(total, nb.reshape(n, -1), axis=1).reshape(n, widths[v], 5)
@@ -902,6 +918,7 @@ def direct_estimate(
     grid: tuple[int, int] | None = None,
     pose: PoseUncertainty | None = None,
     search_range_m: float | None = None,
+    max_doa_rad: float | None = None,
     max_joint_iterations: int = 20,
     max_iterations: int = 30,
 ) -> DirectEstimates:
@@ -957,6 +974,16 @@ def direct_estimate(
         system's delay window, each its own way (the bi-static path grows differently), so
         where a cooperator sees the target the systems together place it at its true range;
         one system alone cannot tell the folds apart. Default ``R`` (one window).
+    max_doa_rad : float, optional
+        The receive array's field of view, ``|DOA| <= max_doa_rad`` (in (0, pi/2]): no
+        detection starts at a search peak outside it (no echo comes from where the antennas
+        have no gain; near endfire a peak is often the alias of a location's mirror, whose
+        steering vector is within a beamwidth of it). The fits are not bounded by it: a bound
+        at the edge split the edge's targets in two. `junction` (170 deg), seed 1: 63 of
+        coop's 443 false estimates lay outside the field of view; with it coop's errors above
+        1 m 88 -> 70, false estimates 0.0615 -> 0.0593 a frame. The CFAR thresholds stay those
+        of the whole u range: the smaller search's false-alarm probability is at most ``pfa``.
+        Default: the whole half plane.
     max_joint_iterations, max_iterations : int
         Levenberg-Marquardt step caps of the re-fits after each detection and of the last.
 
@@ -1014,6 +1041,9 @@ def direct_estimate(
     if search_range_m is not None and not (np.isfinite(search_range_m) and search_range_m > 0):
         raise ValueError(f"search_range_m must be finite and positive, got {search_range_m}")
     folds = search_folds(search_range_m, r_unamb)
+    if max_doa_rad is not None and not (0.0 < max_doa_rad <= np.pi / 2):
+        raise ValueError(f"max_doa_rad must be in (0, pi/2], got {max_doa_rad}")
+    u_max = 1.0 if max_doa_rad is None else min(1.0, float(np.sin(max_doa_rad)))
 
     # One window's threshold for any number of folds: the folds share the mono-static field and
     # a far fold must beat the nearest (_pick_fold), so the search's noise peaks are those of
@@ -1033,7 +1063,7 @@ def direct_estimate(
         args = ([y[sl].astype(complex, copy=False) for y in ys], [sp if len(sp) == 1 else sp[sl] for sp in spectra],
                 q[sl], df, K, (m_tau, m_theta), folds)
         r[sl], u[sl], amp[sl], nv_out[sl], count[sl], info[sl], vec[sl] = _block(
-            *args, 1.0 / nv[sl], max_joint_iterations, max_iterations, pose, eta[sl] if cfar else None)
+            *args, 1.0 / nv[sl], max_joint_iterations, max_iterations, pose, eta[sl] if cfar else None, u_max)
         # Detection weighs the systems by the first guess; where the residuals show the noise
         # levels differ by more than 30x from it (e.g. no guess, one system 40 dB noisier:
         # its noise swamps the combined statistic), detect again under the estimated weights.
@@ -1045,7 +1075,8 @@ def direct_estimate(
                    *args[3:])
             fr = np.arange(F)[sl][redo]
             r[fr], u[fr], amp[fr], nv_out[fr], count[fr], info[fr], vec[fr] = _block(
-                *sub, 1.0 / nv_out[fr], max_joint_iterations, max_iterations, pose, eta[fr] if cfar else None)
+                *sub, 1.0 / nv_out[fr], max_joint_iterations, max_iterations, pose, eta[fr] if cfar else None,
+                u_max)
     amp *= rms[:, :, None]
     nv_out *= rms**2
     order = np.argsort(-np.sqrt((np.abs(amp) ** 2 / nv_out[:, :, None]).sum(1)), axis=1, kind="stable")
@@ -1091,7 +1122,7 @@ def _alone_costs(cur, res_z, res, idx, noise, norms, theta, r, u, g0=None):
     n, H = r.shape
     rep = np.tile(idx, H)  # hypothesis-major: row h n + i is frame idx[i] under hypothesis h
     single = _Joint([z[rep] for z in res_z], [_power(y[rep]) for y in res], [m.take(rep) for m in cur.models],
-                    cur.q[rep], cur.df, cur.weights[rep], cur.pose, cur.prior_scale[rep])
+                    cur.q[rep], cur.df, cur.weights[rep], cur.pose, cur.prior_scale[rep], cur.u_max)
     r_h, u_h = r.T.reshape(-1, 1), u.T.reshape(-1, 1)
     theta_h = np.tile(theta, (H, 1, 1))
     if g0 is None:
@@ -1114,7 +1145,7 @@ def _refined_tests(cur, res_z, res, idx, noise, norms, theta, r, u, g0, eta):
     (n, S + 1) and the tests' outcome (n,) bool.
     """
     single = _Joint([z[idx] for z in res_z], [_power(y[idx]) for y in res], [m.take(idx) for m in cur.models],
-                    cur.q[idx], cur.df, 1.0 / noise[idx], cur.pose, np.ones(idx.size))
+                    cur.q[idx], cur.df, 1.0 / noise[idx], cur.pose, np.ones(idx.size), cur.u_max)
     r1, u1, _, _, _ = single.lm(r[:, None], u[:, None], (g0 / norms)[:, :, None], theta,
                                 iterations=_FOLD_ITERATIONS)
     st, g = _candidate_stats(cur.take(idx), [z[idx] for z in res_z], noise[idx], r1, u1, theta)
@@ -1178,20 +1209,21 @@ def _residual_powers(joint, ys, r, u, amp, theta):
     return np.stack(out, axis=1)
 
 
-def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, max_iterations, pose=None, eta=None):
+def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, max_iterations, pose=None, eta=None,
+           u_max=1.0):
     """Successive detection in the position domain and joint re-fits, one block of frames.
 
     With ``eta`` (F, S + 2), the CFAR thresholds (:func:`search_threshold`),
     each frame stops at the first candidate that passes none of the tests, after at most K
     detections; without, every frame extracts K. Returns r, u (F, K) (NaN beyond a frame's
     count), amplitudes (F, S + 1, K) (0 beyond), each system's noise estimate (F, S + 1) and
-    the counts (F,).
+    the counts (F,). ``u_max``: the field of view (|sin DOA| <= u_max) searched.
     """
     F, N = ys[0].shape[:2]
     m_tau, m_theta = grid
     models = [_Model(sp, N, y.shape[2]) for y, sp in zip(ys, spectra)]
     zs = [sp.conj()[:, None, :] * y for y, sp in zip(ys, spectra)]
-    joint = _Joint(zs, [_power(y) for y in ys], models, q, df, weights, pose)
+    joint = _Joint(zs, [_power(y) for y in ys], models, q, df, weights, pose, u_max=u_max)
     n_sys = len(ys)
     n_obs = np.array([N * y.shape[2] for y in ys], dtype=float)
     dr_m = SPEED_OF_LIGHT_M_S / (2.0 * df[0] * m_tau)
@@ -1238,11 +1270,12 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
         keep = grids if eta is not None else None
         if warm:
             i_r, i_t, i_s = _statistic_peaks(res_z, cur.weights / norms[act], maps, grid, windows[act], folds,
-                                             rows=at[act], with_shift=True, keep=keep)
+                                             rows=at[act], with_shift=True, keep=keep, u_max=u_max)
         else:
             i_r, i_t = _statistic_peaks(res_z, cur.weights / norms[act], maps, grid, windows[act], folds,
-                                        rows=at[act], keep=keep)
+                                        rows=at[act], keep=keep, u_max=u_max)
         rc, uc = _to_params(i_r, i_t, folds * m_tau, m_theta, dr_m)  # (F, folds): each fold's peak
+        uc = np.clip(uc, -u_max, u_max)  # (a peak's sub-cell offset may reach past the field of view)
         if folds > 1:  # and each peak's alias in the nearest fold
             rc = np.concatenate([rc, np.mod(rc, dr_m * m_tau)], axis=1)
             uc = np.concatenate([uc, uc], axis=1)
@@ -1339,7 +1372,7 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
                 if specs:
                     found = _statistic_peaks([z[pend] for z in res_z], np.stack([w for _, w, _ in specs], axis=1),
                                              maps, grid, windows[act[pend]], folds, rows=at[act[pend]],
-                                             top=[t for _, _, t in specs], kept=(grids, pend))
+                                             top=[t for _, _, t in specs], kept=(grids, pend), u_max=u_max)
 
             def take(idx, r_, u_, a_):
                 """Frames ``idx`` (of ``act``) detect (r_, u_) with amplitudes a_."""
@@ -1355,7 +1388,7 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
                 at_p = np.searchsorted(pend, idx)
                 i_r, i_t = found[searches[name]]
                 r_, u_ = _to_params(i_r[at_p, :width], i_t[at_p, :width], folds * m_tau, m_theta, dr_m)
-                r_ = np.maximum(r_, _MIN_RANGE_M)
+                r_, u_ = np.maximum(r_, _MIN_RANGE_M), np.clip(u_, -u_max, u_max)
                 st_, g_ = _candidate_stats(cur.take(idx), [z[idx] for z in res_z], noise[idx], r_, u_, theta[act[idx]])
                 return r_, u_, st_, g_
 
@@ -1444,7 +1477,7 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
             # fit, so a few steps on it alone (NOMP's Newton step) keep a strong target's
             # leftover from masking the next. Later ones start the joint fit, which refines them.
             single = _Joint(res_z, [_power(y) for y in res], cur.models, cur.q, df, cur.weights, pose,
-                            cur.prior_scale)
+                            cur.prior_scale, u_max)
             fit0 = single.lm(r[act, :1], u[act, :1], amp[act, :, :1], theta[act], iterations=_SINGLE_ITERATIONS)
             if theta_warm is not None:  # the start that explains the data better
                 fit1 = single.lm(r[act, :1], u[act, :1], amp[act, :, :1], theta_warm, iterations=_SINGLE_ITERATIONS)
@@ -1574,8 +1607,9 @@ def _reseat_unresolved(joint, ys, grid, r, u, amp, theta, count, prior_used, *, 
         m_tau = grid[0]
         dr_m = SPEED_OF_LIGHT_M_S / (2.0 * sub.df[0] * m_tau)
         i_r, i_t = _statistic_peaks(res_z, sub.weights / norms, _bi_cell_maps(sub.q, sub.df, grid, dr_m, 1), grid,
-                                    _offset_windows(sub.q, sub.df, grid, sub.pose), 1)
+                                    _offset_windows(sub.q, sub.df, grid, sub.pose), 1, u_max=sub.u_max)
         rc, uc = _to_params(i_r[:, 0], i_t[:, 0], m_tau, grid[1], dr_m)
+        uc = np.clip(uc, -sub.u_max, sub.u_max)
         rc = np.maximum(rc, _MIN_RANGE_M)
         _, g = _candidate_stats(sub, res_z, np.ones((len(idx), len(ys))), rc[:, None], uc[:, None], t1)
         r2, u2, a2, o2, cost2 = _fit(sub, np.concatenate([r1, rc[:, None]], 1), np.concatenate([u1, uc[:, None]], 1),
