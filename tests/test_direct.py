@@ -537,22 +537,29 @@ def test_the_searchs_highest_peaks_are_its_local_maxima_highest_first(folds):
         assert np.all(at >= field[np.arange(F)[:, None], (it + d_t) % m_theta, nb_r])
 
 
+def _search_scene(rng, F, grid, folds):
+    """Noise residuals of three systems (two cooperators) for F frames, their cell maps and
+    random delay windows of 0-2 cells: what the search tests feed :func:`_statistic_peaks`."""
+    from harness.localize.direct import _bi_cell_maps
+    from harness.radar.waveform import SPEED_OF_LIGHT_M_S
+
+    zs = [(rng.standard_normal((F, N, L)) + 1j * rng.standard_normal((F, N, L))).astype(np.complex64)
+          for _ in range(3)]
+    df = np.array([BW / L] * 3)
+    q = np.tile([[[30.0, 0.0], [-10.0, 20.0]]], (F, 1, 1))
+    maps = _bi_cell_maps(q, df, grid, SPEED_OF_LIGHT_M_S / (2.0 * df[0] * grid[0]), folds)
+    return zs, maps, rng.integers(0, 3, size=(F, 2))
+
+
 def test_searches_that_share_their_transforms_find_what_each_finds_alone():
     # Before a frame stops, its residuals are searched under several weightings in one call
     # (the transforms computed once, each weighting applied after the pose's delay windows):
     # every search must find exactly what it finds alone, peaks and sub-cell offsets.
-    from harness.localize.direct import _bi_cell_maps, _statistic_peaks
-    from harness.radar.waveform import SPEED_OF_LIGHT_M_S
+    from harness.localize.direct import _statistic_peaks
 
     rng = np.random.default_rng(8)
     F, grid, folds = 12, (64, 32), 2
-    zs = [(rng.standard_normal((F, N, L)) + 1j * rng.standard_normal((F, N, L))).astype(np.complex64)
-          for _ in range(3)]
-    df = np.array([BW / L] * 3)
-    dr_m = SPEED_OF_LIGHT_M_S / (2.0 * df[0] * grid[0])
-    q = np.tile([[[30.0, 0.0], [-10.0, 20.0]]], (F, 1, 1))
-    maps = _bi_cell_maps(q, df, grid, dr_m, folds)
-    windows = rng.integers(0, 3, size=(F, 2))
+    zs, maps, windows = _search_scene(rng, F, grid, folds)
     looks = [rng.random((F, 3)) + 0.1, np.tile([1.0, 0.0, 0.0], (F, 1)), np.tile([0.0, 0.0, 2.0], (F, 1)),
              rng.random((F, 3)) * [1.0, 10.0, 0.1]]
     tops = [0, 0, 3, 4]
@@ -569,18 +576,11 @@ def test_searches_of_kept_grids_find_what_a_fresh_search_finds(with_shift):
     # keeps its power grids (``keep``, unweighted, after the delay windows) and the later one
     # reads the rows of the frames it needs (``kept``). Peaks and sub-cell offsets must be
     # those of transforming again, bit for bit, and the keeping search's own peaks unchanged.
-    from harness.localize.direct import _bi_cell_maps, _statistic_peaks
-    from harness.radar.waveform import SPEED_OF_LIGHT_M_S
+    from harness.localize.direct import _statistic_peaks
 
     rng = np.random.default_rng(9)
     F, grid, folds = 12, (64, 32), 2
-    zs = [(rng.standard_normal((F, N, L)) + 1j * rng.standard_normal((F, N, L))).astype(np.complex64)
-          for _ in range(3)]
-    df = np.array([BW / L] * 3)
-    dr_m = SPEED_OF_LIGHT_M_S / (2.0 * df[0] * grid[0])
-    q = np.tile([[[30.0, 0.0], [-10.0, 20.0]]], (F, 1, 1))
-    maps = _bi_cell_maps(q, df, grid, dr_m, folds)
-    windows = rng.integers(0, 3, size=(F, 2))
+    zs, maps, windows = _search_scene(rng, F, grid, folds)
     # the first search's weights, one system's decades below (single precision takes it as 0)
     first = rng.random((F, 3)) + 0.1
     first[:, 2] *= 1e-60

@@ -212,9 +212,8 @@ class _Joint:
     each discard that target's bi-static range.
     """
 
-    def __init__(self, zs, yys, models, q, df, weights, pose=None, prior_scale=None, u_max=1.0):
+    def __init__(self, zs, yys, models, q, df, weights, pose=None, prior_scale=None):
         self.zs, self.yys, self.models, self.q, self.df = zs, yys, models, q, df
-        self.u_max = u_max  # the field of view searched, |sin DOA| <= u_max (the fit is free)
         self.weights = weights  # (F, S + 1): 1 / noise variance of each system
         self.pose = pose if pose is not None and len(models) > 1 and not pose.is_zero else None
         self.prior_scale = np.ones(len(q)) if prior_scale is None else prior_scale
@@ -227,7 +226,7 @@ class _Joint:
     def take(self, idx) -> "_Joint":
         j = _Joint([z[idx] for z in self.zs], [yy[idx] for yy in self.yys],
                    [m.take(idx) for m in self.models], self.q[idx], self.df, self.weights[idx], self.pose,
-                   self.prior_scale[idx], self.u_max)
+                   self.prior_scale[idx])
         j.prec = None if self.prec is None else self.prec[idx]
         return j
 
@@ -467,9 +466,11 @@ def _solve_spd(H, g):
     return out
 
 
-def _to_params(i_r, i_theta, m_r: int, m_theta: int, dr_m: float):
+def _to_params(i_r, i_theta, m_r: int, m_theta: int, dr_m: float, u_max: float = 1.0):
+    """Range (m) and u of grid positions; u within the field of view ``|u| <= u_max`` (a peak's
+    sub-cell offset may reach past it)."""
     f = np.mod(i_theta / m_theta + 0.5, 1.0) - 0.5
-    return np.mod(i_r, m_r) * dr_m, -2.0 * f
+    return np.mod(i_r, m_r) * dr_m, np.clip(-2.0 * f, -u_max, u_max)
 
 
 def _bi_cell_maps(q, df, grid, dr_m, folds: int = 1):
@@ -1122,7 +1123,7 @@ def _alone_costs(cur, res_z, res, idx, noise, norms, theta, r, u, g0=None):
     n, H = r.shape
     rep = np.tile(idx, H)  # hypothesis-major: row h n + i is frame idx[i] under hypothesis h
     single = _Joint([z[rep] for z in res_z], [_power(y[rep]) for y in res], [m.take(rep) for m in cur.models],
-                    cur.q[rep], cur.df, cur.weights[rep], cur.pose, cur.prior_scale[rep], cur.u_max)
+                    cur.q[rep], cur.df, cur.weights[rep], cur.pose, cur.prior_scale[rep])
     r_h, u_h = r.T.reshape(-1, 1), u.T.reshape(-1, 1)
     theta_h = np.tile(theta, (H, 1, 1))
     if g0 is None:
@@ -1145,7 +1146,7 @@ def _refined_tests(cur, res_z, res, idx, noise, norms, theta, r, u, g0, eta):
     (n, S + 1) and the tests' outcome (n,) bool.
     """
     single = _Joint([z[idx] for z in res_z], [_power(y[idx]) for y in res], [m.take(idx) for m in cur.models],
-                    cur.q[idx], cur.df, 1.0 / noise[idx], cur.pose, np.ones(idx.size), cur.u_max)
+                    cur.q[idx], cur.df, 1.0 / noise[idx], cur.pose, np.ones(idx.size))
     r1, u1, _, _, _ = single.lm(r[:, None], u[:, None], (g0 / norms)[:, :, None], theta,
                                 iterations=_FOLD_ITERATIONS)
     st, g = _candidate_stats(cur.take(idx), [z[idx] for z in res_z], noise[idx], r1, u1, theta)
@@ -1223,7 +1224,7 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
     m_tau, m_theta = grid
     models = [_Model(sp, N, y.shape[2]) for y, sp in zip(ys, spectra)]
     zs = [sp.conj()[:, None, :] * y for y, sp in zip(ys, spectra)]
-    joint = _Joint(zs, [_power(y) for y in ys], models, q, df, weights, pose, u_max=u_max)
+    joint = _Joint(zs, [_power(y) for y in ys], models, q, df, weights, pose)
     n_sys = len(ys)
     n_obs = np.array([N * y.shape[2] for y in ys], dtype=float)
     dr_m = SPEED_OF_LIGHT_M_S / (2.0 * df[0] * m_tau)
@@ -1266,16 +1267,14 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
     for k in range(K):
         res_z = [m.s.conj()[:, None, :] * y for y, m in zip(res, cur.models)]
         warm = k == 0 and cur.fits_offsets and windows.max(initial=0) > 0
-        # the search's power grids are kept for the searches before a frame stops (below)
-        keep = grids if eta is not None else None
+        # the search's power grids are kept (``grids``) for the searches before a frame stops (below)
         if warm:
             i_r, i_t, i_s = _statistic_peaks(res_z, cur.weights / norms[act], maps, grid, windows[act], folds,
-                                             rows=at[act], with_shift=True, keep=keep, u_max=u_max)
+                                             rows=at[act], with_shift=True, keep=grids, u_max=u_max)
         else:
             i_r, i_t = _statistic_peaks(res_z, cur.weights / norms[act], maps, grid, windows[act], folds,
-                                        rows=at[act], keep=keep, u_max=u_max)
-        rc, uc = _to_params(i_r, i_t, folds * m_tau, m_theta, dr_m)  # (F, folds): each fold's peak
-        uc = np.clip(uc, -u_max, u_max)  # (a peak's sub-cell offset may reach past the field of view)
+                                        rows=at[act], keep=grids, u_max=u_max)
+        rc, uc = _to_params(i_r, i_t, folds * m_tau, m_theta, dr_m, u_max)  # (F, folds): each fold's peak
         if folds > 1:  # and each peak's alias in the nearest fold
             rc = np.concatenate([rc, np.mod(rc, dr_m * m_tau)], axis=1)
             uc = np.concatenate([uc, uc], axis=1)
@@ -1387,8 +1386,8 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
                 width) there."""
                 at_p = np.searchsorted(pend, idx)
                 i_r, i_t = found[searches[name]]
-                r_, u_ = _to_params(i_r[at_p, :width], i_t[at_p, :width], folds * m_tau, m_theta, dr_m)
-                r_, u_ = np.maximum(r_, _MIN_RANGE_M), np.clip(u_, -u_max, u_max)
+                r_, u_ = _to_params(i_r[at_p, :width], i_t[at_p, :width], folds * m_tau, m_theta, dr_m, u_max)
+                r_ = np.maximum(r_, _MIN_RANGE_M)
                 st_, g_ = _candidate_stats(cur.take(idx), [z[idx] for z in res_z], noise[idx], r_, u_, theta[act[idx]])
                 return r_, u_, st_, g_
 
@@ -1477,7 +1476,7 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
             # fit, so a few steps on it alone (NOMP's Newton step) keep a strong target's
             # leftover from masking the next. Later ones start the joint fit, which refines them.
             single = _Joint(res_z, [_power(y) for y in res], cur.models, cur.q, df, cur.weights, pose,
-                            cur.prior_scale, u_max)
+                            cur.prior_scale)
             fit0 = single.lm(r[act, :1], u[act, :1], amp[act, :, :1], theta[act], iterations=_SINGLE_ITERATIONS)
             if theta_warm is not None:  # the start that explains the data better
                 fit1 = single.lm(r[act, :1], u[act, :1], amp[act, :, :1], theta_warm, iterations=_SINGLE_ITERATIONS)
@@ -1502,7 +1501,8 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
     # CFAR the same test re-seated or dropped next to nothing in junction, 60 s: Pd 0.946 ->
     # 0.947, false per frame 0.126 -> 0.128, for 23 % more time in rush_hour.)
     if eta is None:
-        _reseat_unresolved(joint, ys, grid, r, u, amp, theta, count, prior_used, max_iterations=max_iterations)
+        _reseat_unresolved(joint, ys, grid, r, u, amp, theta, count, prior_used, max_iterations=max_iterations,
+                           u_max=u_max)
     # The maximum-likelihood weights are the inverse noise variances: re-estimate each
     # system's from its residual and polish the fit under them. Frames are fitted in groups
     # of equal counts.
@@ -1565,7 +1565,8 @@ def _unresolved_weaker(r, u, snr, q, df, count, chips, num_antennas: int) -> np.
     return np.where(np.isfinite(snr[np.arange(F), j]), j, -1)
 
 
-def _reseat_unresolved(joint, ys, grid, r, u, amp, theta, count, prior_used, *, max_iterations: int) -> None:
+def _reseat_unresolved(joint, ys, grid, r, u, amp, theta, count, prior_used, *, max_iterations: int,
+                       u_max: float = 1.0) -> None:
     """Re-seat the weaker of each frame's unresolved pair (:func:`_unresolved_weaker`), or its
     weakest estimate, in place.
 
@@ -1607,9 +1608,8 @@ def _reseat_unresolved(joint, ys, grid, r, u, amp, theta, count, prior_used, *, 
         m_tau = grid[0]
         dr_m = SPEED_OF_LIGHT_M_S / (2.0 * sub.df[0] * m_tau)
         i_r, i_t = _statistic_peaks(res_z, sub.weights / norms, _bi_cell_maps(sub.q, sub.df, grid, dr_m, 1), grid,
-                                    _offset_windows(sub.q, sub.df, grid, sub.pose), 1, u_max=sub.u_max)
-        rc, uc = _to_params(i_r[:, 0], i_t[:, 0], m_tau, grid[1], dr_m)
-        uc = np.clip(uc, -sub.u_max, sub.u_max)
+                                    _offset_windows(sub.q, sub.df, grid, sub.pose), 1, u_max=u_max)
+        rc, uc = _to_params(i_r[:, 0], i_t[:, 0], m_tau, grid[1], dr_m, u_max)
         rc = np.maximum(rc, _MIN_RANGE_M)
         _, g = _candidate_stats(sub, res_z, np.ones((len(idx), len(ys))), rc[:, None], uc[:, None], t1)
         r2, u2, a2, o2, cost2 = _fit(sub, np.concatenate([r1, rc[:, None]], 1), np.concatenate([u1, uc[:, None]], 1),
