@@ -9,6 +9,7 @@ test below does a few on a small scenario.
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import os
 import signal
@@ -35,7 +36,23 @@ pairing: {{max_egos: 6}}
 
 
 def _env():
-    return {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")])}
+    # faulthandler: a run that hangs is sent SIGABRT and prints every thread's stack (see interrupt)
+    return {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")]),
+            "PYTHONFAULTHANDLER": "1"}
+
+
+def group_members(pgid: int) -> list[str]:
+    """``pid state command`` of each process left in the group (Linux's /proc; else [])."""
+    found = []
+    for d in Path("/proc").glob("[0-9]*"):
+        try:
+            fields = (d / "stat").read_text().rsplit(")", 1)[1].split()
+            if int(fields[2]) == pgid:
+                cmd = (d / "cmdline").read_bytes().replace(b"\0", b" ").decode(errors="replace")
+                found.append(f"{d.name} {fields[0]} {cmd[:160]}")
+        except (OSError, IndexError, ValueError):
+            continue
+    return found
 
 
 def snapshot(folder: Path) -> dict[str, str] | None:
@@ -64,9 +81,17 @@ def interrupt(proc: subprocess.Popen, sig: int, *, group: bool, timeout_s: float
     try:
         _, err = proc.communicate(timeout=timeout_s)
     except subprocess.TimeoutExpired:
-        os.killpg(proc.pid, signal.SIGKILL)
+        # Hung: which process holds the stderr pipe open (the run, or a child it left), and
+        # where each stands (faulthandler's stacks on SIGABRT), for the failure's message.
+        status, members = proc.poll(), group_members(proc.pid)
+        for line in members:
+            with contextlib.suppress(OSError):
+                os.kill(int(line.split()[0]), signal.SIGABRT)
+        time.sleep(2.0)
+        with contextlib.suppress(OSError):
+            os.killpg(proc.pid, signal.SIGKILL)
         _, err = proc.communicate()
-        return None, time.perf_counter() - t0, err
+        return None, time.perf_counter() - t0, f"{err}\nhung {timeout_s:.0f} s; run's exit {status}; group: {members}"
     return proc.returncode, time.perf_counter() - t0, err
 
 
@@ -146,7 +171,8 @@ def check(rec: dict) -> None:
 @pytest.mark.slow
 def test_signals_during_runs_stop_them_and_leave_the_folder_as_it_was(tmp_path):
     (tmp_path / "small.yaml").write_text(SMALL)
-    recs = trials(tmp_path / "small.yaml", tmp_path, 6, report=lambda r: None)
+    # each record is printed: pytest shows a failing test's output whole (its assertion message is cut)
+    recs = trials(tmp_path / "small.yaml", tmp_path, 6, report=print)
     # a trial the run outpaced three times (the reference run was timed on a busier machine)
     # interrupted nothing: it is not a failure, but most must land
     landed = [r for r in recs if not r["finished_first"]]

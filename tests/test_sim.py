@@ -139,6 +139,31 @@ def test_second_simulation_in_process_refused(tiny):
         assert again.step() == pytest.approx(0.0)
 
 
+def test_a_signal_as_the_simulation_starts_closes_it(tiny, monkeypatch):
+    """A signal's exception raised as ``libsumo.start`` returns (its handler runs at the next
+    bytecode) leaves no simulation running: ``__exit__`` is not called for a failed ``__enter__``."""
+    from harness.interrupts import Interrupted
+    from harness.sim import sumo
+
+    _, inputs, _ = tiny
+    libsumo = sumo._import_libsumo()
+    real_start = libsumo.start
+
+    def start_then_signal(cmd):
+        real_start(cmd)
+        raise Interrupted()
+
+    monkeypatch.setattr(libsumo, "start", start_then_signal)
+    with pytest.raises(Interrupted):
+        with SumoSession(inputs.config_file, context_range_m=50.0):
+            pass
+    monkeypatch.undo()
+    with pytest.raises(libsumo.FatalTraCIError):  # closed, not left running
+        libsumo.simulation.getTime()
+    with SumoSession(inputs.config_file, context_range_m=50.0) as again:  # and not refused as "already running"
+        assert again.step() == pytest.approx(0.0)
+
+
 def test_session_requires_running():
     with pytest.raises(FileNotFoundError):
         SumoSession("/nonexistent/run.sumocfg", context_range_m=10.0)

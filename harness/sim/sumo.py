@@ -205,8 +205,12 @@ class SumoSession:
             msg = str(exc).strip()
             detail = msg.rstrip(".") if msg and msg != "Process Error" else "see SUMO's message above"
             raise ToolError(f"SUMO refused the scenario at start: {detail}") from None
-        except Exception:
+        except BaseException:
+            # also a signal's exception, raised as start() returns: the simulation may be running
+            # and __exit__ is not called for a failed __enter__ (close() of a stopped one is a no-op)
             _ACTIVE_SESSION = None
+            with contextlib.suppress(Exception):
+                libsumo.close()
             raise
         c = libsumo.constants
         self._lib = libsumo
