@@ -20,8 +20,9 @@ paper: $(BIN)/harness
 bench: $(BIN)/harness
 	$(BIN)/harness bench
 
+# two processes, each test file in one of them (its module fixtures are made once)
 test: $(BIN)/harness
-	$(BIN)/python -m pytest
+	$(BIN)/python -m pytest -n 2 --dist loadfile
 
 clean:
 	rm -rf $(VENV)

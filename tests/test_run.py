@@ -205,7 +205,8 @@ def test_a_run_without_frames_says_so(tmp_path, capsys):
     """No trip is as long as the minimum distance asked: no vehicle, no frame; the run completes
     and says why its tables are empty."""
     path = tmp_path / "empty.yaml"
-    path.write_text(SMALL.replace("demand: {period_s: 0.4}", "demand: {period_s: 0.4, min_distance_m: 1.0e6}"))
+    # few trips: randomTrips tries each many times before it gives up on it
+    path.write_text(SMALL.replace("demand: {period_s: 0.4}", "demand: {period_s: 4.0, min_distance_m: 1.0e6}"))
     assert main(["run", str(path), "--out", str(tmp_path / "run"), "--quiet", "--workers", "1"]) == 0
     assert len(pd.read_csv(tmp_path / "run" / "frames.csv")) == 0
     assert "warning: the run made no radar frame" in capsys.readouterr().err
