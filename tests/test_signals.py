@@ -200,6 +200,43 @@ def test_a_stopped_pool_leaves_no_worker_and_no_thread():
     assert all(f.done() for f in futures)
 
 
+def _send_part_of_a_result(flag: str) -> None:
+    """In a worker: the start of a result message and no more, as a worker killed while it
+    sends its result leaves the pipe (a chunk's estimates are larger than a pipe's buffer)."""
+    import inspect
+    import struct
+
+    queue = next(f.frame.f_locals["result_queue"] for f in inspect.stack() if "result_queue" in f.frame.f_locals)
+    with queue._wlock:
+        os.write(queue._writer.fileno(), struct.pack("!i", 10**8) + b"x" * 100)
+        Path(flag).touch()
+        time.sleep(60)
+
+
+def test_a_worker_killed_while_it_sends_a_result_leaves_no_thread(tmp_path):
+    """The pool's manager thread, reading the rest of that message, ends when the pool is
+    stopped: it read for ever (this process holds the pipe's writing end too), and the
+    interpreter's exit, which joins it, hung after the run's one line (CI: a SIGINT to the
+    process that did not end it within 60 s)."""
+    from harness.localize.parallel import process_pool, stop_pool
+
+    pool = process_pool(1)
+    flag = tmp_path / "sent"
+    pool.submit(_send_part_of_a_result, str(flag))
+    manager = pool._executor_manager_thread
+    deadline = time.monotonic() + 60
+    while not flag.exists() and time.monotonic() < deadline:
+        time.sleep(0.02)
+    assert flag.exists()
+    time.sleep(0.3)  # the manager sees the pipe readable and reads the message's first bytes
+    results = pool._result_queue
+    try:
+        stop_pool(pool)
+        assert not manager.is_alive()
+    finally:  # on a failure, free the thread so that the test session can still exit
+        results._writer.close()
+
+
 @pytest.mark.slow
 def test_a_signal_while_the_pool_starts_waits_for_the_submits(tmp_path, monkeypatch, capsys):
     """The first submits spawn the workers: a signal among them is raised once all are made (a
@@ -264,10 +301,22 @@ def test_a_swallowed_interrupt_still_stops_the_run(tmp_path, monkeypatch, capsys
     assert snapshot(out) == before and leftovers(out) == []
 
 
-@pytest.mark.parametrize("delay_s", [0.2, 2.0])
-def test_sigterm_early_or_during_work_is_one_line_and_143(tmp_path, delay_s):
+def _startup_s() -> float:
+    """Seconds this interpreter takes now to start and import ``harness.cli`` (whose main
+    installs the handlers first thing, before the slow imports)."""
+    t0 = time.perf_counter()
+    subprocess.run([sys.executable, "-c", "import harness.cli"], env=_env(), cwd=ROOT, check=True)
+    return time.perf_counter() - t0
+
+
+@pytest.mark.parametrize("when", ["imports", "trials"])
+def test_sigterm_early_or_during_work_is_one_line_and_143(tmp_path, when):
     """During the imports (the handler is installed first thing) or during the trials: exit
-    143, one line, and harness paper (which writes at the end) has written nothing."""
+    143, one line, and harness paper (which writes at the end) has written nothing. Before
+    the handler exists a signal ends Python as the default handler does; the interpreter's
+    start takes 0.1-0.4 s by the machine's load, so the early signal waits 1.5 times it (the
+    slow imports after the handler take seconds)."""
+    delay_s = 1.5 * _startup_s() + 0.05 if when == "imports" else 2.0
     proc = subprocess.Popen([sys.executable, "-m", "harness.cli", "paper", "--trials", "100000", "--snr-r", "0",
                              "--out", str(tmp_path / "p")], env=_env(), cwd=ROOT, stdout=subprocess.DEVNULL,
                             stderr=subprocess.PIPE, text=True)

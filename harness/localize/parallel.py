@@ -14,6 +14,7 @@ the results do not depend on it.
 
 from __future__ import annotations
 
+import contextlib
 import multiprocessing
 import os
 import resource
@@ -98,8 +99,10 @@ def stop_pool(pool: ProcessPoolExecutor, *, timeout_s: float = 2.0) -> None:
     is then joined (at most ``timeout_s``, as are the dying workers): left running, it tears
     the pool's pipes down while the interpreter's exit hook of :mod:`concurrent.futures`
     writes to one of them without a lock, and the exit prints a stray traceback
-    (``OSError: [Errno 9] Bad file descriptor``) after the command's last line. Call it with
-    signals held back (:func:`harness.interrupts.deferred`).
+    (``OSError: [Errno 9] Bad file descriptor``) after the command's last line. A worker
+    killed half-way through sending its result would keep that thread reading for ever (and
+    the exit, which joins it, hanging): the result pipe's writing end in this process is
+    closed, so the read ends. Call it with signals held back (:func:`harness.interrupts.deferred`).
     """
     queue = getattr(pool, "_call_queue", None)
     if queue is not None:
@@ -111,6 +114,13 @@ def stop_pool(pool: ProcessPoolExecutor, *, timeout_s: float = 2.0) -> None:
     deadline = time.monotonic() + timeout_s
     for proc in procs:
         proc.join(max(deadline - time.monotonic(), 0.0))
+    # A worker killed while it sent a result leaves the manager thread reading the rest of the
+    # message for ever, and the interpreter's exit waits for that thread: this process holds
+    # the result pipe's writing end too, so the read never sees end-of-file until it is closed.
+    results = getattr(pool, "_result_queue", None)
+    if results is not None:
+        with contextlib.suppress(OSError):
+            results._writer.close()
     pool.shutdown(wait=False, cancel_futures=True)
     if manager is not None:  # it sees the dead workers, fails what was pending and closes its pipes
         manager.join(max(deadline - time.monotonic(), 0.0))
