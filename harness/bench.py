@@ -51,7 +51,6 @@ measurement alone, in this process (:mod:`tracemalloc`, which sees numpy's buffe
 
 from __future__ import annotations
 
-import contextlib
 import inspect
 import json
 import math
@@ -64,7 +63,8 @@ import numpy as np
 
 from harness.localize.direct import direct_block_frames, direct_estimate, direct_task
 from harness.localize.estimate import DEFAULT_MAX_TARGETS
-from harness.localize.parallel import map_blocks, peak_rss_mb, pool_peak_rss_mb, process_pool, resolve_workers
+from harness.localize.parallel import (map_blocks, peak_rss_mb, pool_peak_rss_mb, process_pool, resolve_workers,
+                                       shutting_down)
 from harness.localize.pipeline import LOCALIZE_BLOCK, PAPER_OPTIONS, LocalizerOptions, combine, localize
 from harness.localize.reference import paper_estimate_literal
 from harness.metrics import gospa, match_to_truth
@@ -257,7 +257,7 @@ def _measure(method, setup, tr, options, *, per_frame, frames, repeats, max_seco
              sweep=False) -> tuple[BenchRecord, np.ndarray]:
     n_workers = resolve_workers(workers)
     pool = None if per_frame or options is None or n_workers == 1 else process_pool(n_workers)
-    with pool or contextlib.nullcontext():
+    with shutting_down(pool):  # a Ctrl-C kills the workers instead of waiting for the queued blocks
         run = lambda n, ex=pool: _run(setup, tr, options, per_frame=per_frame, frames=n, executor=ex)  # noqa: E731
         # Warm up caches and FFT plans outside the timing (on a pool: a block for each worker)
         block = _block_frames(setup, options)

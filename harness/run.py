@@ -41,7 +41,7 @@ from harness.io.parquet import TableStreams, table_stream
 from harness.io.results import FRAME_COLUMNS, GOSPA_COLUMNS, TARGET_COLUMNS, CsvStream, write_json
 from harness.localize.direct import direct_block_frames, direct_task, search_folds
 from harness.localize.estimate import Estimates, block_frames, default_grid, estimate_task
-from harness.localize.parallel import WorkerMemory, peak_rss_mb, process_pool, resolve_workers, stop_pool
+from harness.localize.parallel import WorkerMemory, peak_rss_mb, process_pool, resolve_workers, shutting_down
 from harness.localize.geometry import bistatic_location, mono_location
 from harness.localize.ghosts import (EchoPrior, bistatic_ghosts, joint_coincident, joint_duplicates, joint_fold_back,
                                      joint_ghosts, mono_ghosts)
@@ -791,21 +791,6 @@ def _versions() -> dict[str, str]:
     return out
 
 
-@contextlib.contextmanager
-def _shutting_down(pool):
-    """Shut ``pool`` down on the way out; on an error or a signal its workers are killed at once."""
-    if pool is None:
-        yield
-        return
-    try:
-        yield
-    except BaseException:
-        with interrupts.deferred(raise_after=False):  # a second Ctrl-C does not cut the teardown short
-            stop_pool(pool)
-        raise
-    pool.shutdown(wait=True)
-
-
 def run_scenario(scenario: Scenario, *, out: str | Path, progress: bool = True, chunk_frames: int = 2048,
                  time_bin_s: float = 10.0, workers: int | None = None, table_format: str = "csv",
                  in_place: bool = False) -> RunResult:
@@ -926,7 +911,7 @@ def _run_into(scenario: Scenario, out: Path, *, progress: bool, chunk_frames: in
 
     bar = tqdm(total=sim.duration_s, unit="sim s", desc=f"{scenario.name or 'run'}", disable=not progress,
                bar_format="{l_bar}{bar}| {n:.0f}/{total:.0f} sim s [{elapsed}<{remaining}]")
-    with _shutting_down(pool), table_stream(out, "targets", TARGET_COLUMNS, table_format) as tw, \
+    with shutting_down(pool), table_stream(out, "targets", TARGET_COLUMNS, table_format) as tw, \
             table_stream(out, "frames", FRAME_COLUMNS, table_format) as fw, \
             CsvStream(out / "gospa.csv", GOSPA_COLUMNS) as gw, \
             SumoSession(inputs.config_file, context_range_m=required_context_range_m(scenario.radar, scenario.pairing)) as session:

@@ -238,6 +238,26 @@ def test_a_worker_killed_while_it_sends_a_result_leaves_no_thread(tmp_path):
 
 
 @pytest.mark.slow
+def test_ctrl_c_during_a_bench_kills_its_workers_at_once(tmp_path):
+    """``harness bench``'s pool is stopped, not waited for: its ``with pool`` waited for every
+    queued block of the point being timed (53 s here at K = 20, 2,000 frames) after a Ctrl-C."""
+    proc = subprocess.Popen([sys.executable, "-m", "harness.cli", "bench", "--k", "40", "--frames", "2000",
+                             "--frames-min", "2000", "--two-step-k", "--frames-single", "1", "--frames-paper", "1",
+                             "--workers", "2", "--json", str(tmp_path / "b.json"), "--csv", str(tmp_path / "b.csv"),
+                             "--plot", str(tmp_path / "b.png")], env=_env(), cwd=ROOT, stdout=subprocess.DEVNULL,
+                            stderr=subprocess.PIPE, text=True, start_new_session=True)
+    deadline = time.monotonic() + 120
+    while sum("spawn_main" in m for m in group_members(proc.pid)) < 2 and time.monotonic() < deadline:
+        time.sleep(0.1)
+    time.sleep(3.0)  # the workers are on the sweep's blocks (one timing of K = 40 takes tens of seconds)
+    assert proc.poll() is None
+    rc, stop_s, err = interrupt(proc, signal.SIGINT, group=True)
+    assert rc == 130 and err.strip().splitlines()[-1] == "harness: interrupted (SIGINT)", (rc, err)
+    assert stop_s < 5.0, stop_s
+    assert group_gone(proc.pid) and not any(tmp_path.iterdir())
+
+
+@pytest.mark.slow
 def test_a_signal_while_the_pool_starts_waits_for_the_submits(tmp_path, monkeypatch, capsys):
     """The first submits spawn the workers: a signal among them is raised once all are made (a
     worker cut half-way through its start is not the pool's, escapes the teardown and prints

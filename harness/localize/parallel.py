@@ -23,7 +23,7 @@ import sys
 import time
 from concurrent.futures import Executor, ProcessPoolExecutor, ThreadPoolExecutor
 
-__all__ = ["process_pool", "stop_pool", "map_blocks", "thread_map", "resolve_workers", "resolve_threads", "peak_rss_mb",
+__all__ = ["process_pool", "stop_pool", "shutting_down", "map_blocks", "thread_map", "resolve_workers", "resolve_threads", "peak_rss_mb",
            "pool_peak_rss_mb", "WorkerMemory"]
 
 
@@ -124,6 +124,25 @@ def stop_pool(pool: ProcessPoolExecutor, *, timeout_s: float = 2.0) -> None:
     pool.shutdown(wait=False, cancel_futures=True)
     if manager is not None:  # it sees the dead workers, fails what was pending and closes its pipes
         manager.join(max(deadline - time.monotonic(), 0.0))
+
+
+@contextlib.contextmanager
+def shutting_down(pool: ProcessPoolExecutor | None):
+    """Shut ``pool`` down on the way out of the block (waiting for its tasks); on an error or
+    a signal its workers are killed at once (:func:`stop_pool`) instead of finishing the
+    queued tasks first (``with pool:`` would). None: nothing to shut down."""
+    if pool is None:
+        yield
+        return
+    from harness import interrupts
+
+    try:
+        yield pool
+    except BaseException:
+        with interrupts.deferred(raise_after=False):  # a second Ctrl-C does not cut the teardown short
+            stop_pool(pool)
+        raise
+    pool.shutdown(wait=True)
 
 
 def peak_rss_mb() -> float:
