@@ -8,7 +8,8 @@ runs inside a finalizer (``__del__``, a weakref callback) or a C callback, Pytho
 "Exception ignored" and goes on. So long-running loops also call :func:`check` at points
 where stopping is safe, and the run's last step (renaming its results into place) runs
 under :func:`deferred` and only if no signal is pending: an interrupted run never ends as
-a complete one.
+a complete one. A C extension can also replace the exception with its own (an error
+escaping :func:`handling_signals` after a signal is the signal's: :func:`raise_if_received`).
 """
 
 from __future__ import annotations
@@ -17,7 +18,7 @@ import contextlib
 import signal
 import threading
 
-__all__ = ["Interrupted", "handling_signals", "check", "deferred", "masked_for_children", "exit_status", "signal_name"]
+__all__ = ["Interrupted", "handling_signals", "check", "raise_if_received", "deferred", "masked_for_children", "exit_status", "signal_name"]
 
 SIGNALS = (signal.SIGINT, signal.SIGTERM)
 _received: list[int] = []
@@ -65,10 +66,21 @@ def handling_signals():
     _received.clear()
     try:
         yield
+    except Exception as exc:
+        raise_if_received(exc)
+        raise
     finally:
         for s, h in old.items():
             signal.signal(s, h)
         _received.clear()
+
+
+def raise_if_received(exc: BaseException) -> None:
+    """Raise :class:`Interrupted` (from ``exc``) if a signal arrived: for an error escaping a
+    block after one, which is then the signal's exception replaced by a C extension's own
+    (matplotlib's Agg drawing a path turns it into ``ValueError: Invalid bounding box``)."""
+    if _received and not isinstance(exc, KeyboardInterrupt):
+        raise Interrupted(_received[0]) from exc
 
 
 def check() -> None:

@@ -840,8 +840,12 @@ def run_scenario(scenario: Scenario, *, out: str | Path, progress: bool = True, 
     if in_place:
         return _run_into(scenario, out, **kw)
     check_run_folder(out)
-    with replacing_folder(out) as tmp_dir:
-        result = _run_into(scenario, tmp_dir, **kw)
+    try:
+        with replacing_folder(out) as tmp_dir:
+            result = _run_into(scenario, tmp_dir, **kw)
+    except Exception as exc:  # after a signal: its exception, replaced on the way by another
+        interrupts.raise_if_received(exc)
+        raise
     return dataclasses.replace(result, out=out)
 
 

@@ -258,6 +258,29 @@ def test_ctrl_c_during_a_bench_kills_its_workers_at_once(tmp_path):
 
 
 @pytest.mark.slow
+def test_a_signal_replaced_by_a_c_extension_s_error_is_still_an_interrupt(tmp_path, monkeypatch, capsys):
+    """A Ctrl-C while matplotlib's Agg drew a figure ended a run with exit 1 and a traceback:
+    Agg turned the signal's exception into ``ValueError: Invalid bounding box`` (1 of 36
+    trials). The error is now the interrupt it replaced: exit 130, one line, folder as before."""
+    import harness.figures
+    from harness.cli import main
+
+    def drawing(*args, **kwargs):
+        try:
+            os.kill(os.getpid(), signal.SIGINT)  # its handler runs at once, as inside Agg's callback
+        except KeyboardInterrupt:
+            raise ValueError("Invalid bounding box") from None
+
+    monkeypatch.setattr(harness.figures, "write_run_figures", drawing)
+    (tmp_path / "small.yaml").write_text(SMALL.replace("duration_s: 40", "duration_s: 18"))
+    out = tmp_path / "run"
+    assert main(["run", str(tmp_path / "small.yaml"), "--out", str(out), "--quiet", "--workers", "1"]) == 130
+    err = capsys.readouterr().err.strip()
+    assert err.splitlines() == [f"harness: interrupted (SIGINT); {out}/ is as it was before the run"], err
+    assert not out.exists() and leftovers(out) == []
+
+
+@pytest.mark.slow
 def test_a_signal_while_the_pool_starts_waits_for_the_submits(tmp_path, monkeypatch, capsys):
     """The first submits spawn the workers: a signal among them is raised once all are made (a
     worker cut half-way through its start is not the pool's, escapes the teardown and prints
