@@ -280,6 +280,31 @@ def test_a_signal_replaced_by_a_c_extension_s_error_is_still_an_interrupt(tmp_pa
     assert not out.exists() and leftovers(out) == []
 
 
+def test_map_blocks_raises_a_signal_among_its_submits_after_the_last():
+    """``harness bench`` and ``harness paper`` submit their blocks through map_blocks: a signal
+    inside the first submit (a pool's spawn) is raised once every block is submitted, and the
+    blocks not yet running are cancelled."""
+    from concurrent.futures import Executor, Future
+
+    from harness.interrupts import Interrupted, handling_signals
+    from harness.localize.parallel import map_blocks
+
+    class Interrupting(Executor):
+        def __init__(self):
+            self.futures = []
+
+        def submit(self, fn, /, *args, **kwargs):
+            if not self.futures:
+                os.kill(os.getpid(), signal.SIGINT)  # its handler runs at once, inside this submit
+            self.futures.append(Future())
+            return self.futures[-1]
+
+    ex = Interrupting()
+    with pytest.raises(Interrupted), handling_signals():
+        map_blocks(abs, range(5), executor=ex)
+    assert len(ex.futures) == 5 and all(f.cancelled() for f in ex.futures)
+
+
 @pytest.mark.slow
 def test_a_signal_while_the_pool_starts_waits_for_the_submits(tmp_path, monkeypatch, capsys):
     """The first submits spawn the workers: a signal among them is raised once all are made (a

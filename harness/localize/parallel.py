@@ -200,4 +200,16 @@ def map_blocks(fn, items, *, executor: Executor | None = None, threads: int = 1)
     """
     if executor is None:
         return thread_map(fn, items, threads)
-    return list(executor.map(fn, items))
+    from harness import interrupts
+
+    # As in harness run: a signal among the first submits (which spawn a pool's workers) is
+    # raised once all are made, and workers start with the signals masked (_init_worker).
+    futures = []
+    try:
+        with interrupts.deferred(), interrupts.masked_for_children():
+            futures.extend(executor.submit(fn, x) for x in items)
+        return [f.result() for f in futures]
+    except BaseException:
+        for f in futures:
+            f.cancel()
+        raise
