@@ -24,6 +24,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from harness import interrupts
 from harness.io.atomic import atomic_path
 from harness.io.tables import iter_table, read_table, table_columns
 
@@ -217,6 +218,9 @@ def write_run_figures(run_dir: str | os.PathLike, *, scenario: dict | None = Non
     written = []
 
     def save(name, draw):
+        # matplotlib can swallow a signal's exception (its handler ran inside a C callback):
+        # the run then stops before the next figure, not after the last (seconds under load)
+        interrupts.check()
         with atomic_path(run_dir / name) as tmp:
             draw(tmp)
         written.append(run_dir / name)

@@ -306,6 +306,35 @@ def test_map_blocks_raises_a_signal_among_its_submits_after_the_last():
 
 
 @pytest.mark.slow
+def test_a_signal_matplotlib_swallows_stops_the_run_at_the_next_figure(tmp_path, monkeypatch, capsys):
+    """A Ctrl-C during a figure whose exception matplotlib lost (its handler ran inside a C
+    callback) let the run draw the rest first: 5.6 s before it stopped, under load. Now the
+    next figure is not drawn: exit 130, one line, folder as before."""
+    import harness.plots
+    from harness.cli import main
+
+    real, drawn = harness.plots.binned_errors, []
+
+    def swallowing(*args, **kwargs):
+        drawn.append(1)
+        try:
+            os.kill(os.getpid(), signal.SIGINT)
+            time.sleep(1.0)
+        except KeyboardInterrupt:
+            pass
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(harness.plots, "binned_errors", swallowing)
+    (tmp_path / "small.yaml").write_text(SMALL.replace("duration_s: 40", "duration_s: 18"))
+    out = tmp_path / "run"
+    assert main(["run", str(tmp_path / "small.yaml"), "--out", str(out), "--quiet", "--workers", "1"]) == 130
+    assert drawn == [1]  # the first figure; the three after it were not drawn
+    err = capsys.readouterr().err.strip()
+    assert err.splitlines() == [f"harness: interrupted (SIGINT); {out}/ is as it was before the run"], err
+    assert not out.exists() and leftovers(out) == []
+
+
+@pytest.mark.slow
 def test_a_signal_while_the_pool_starts_waits_for_the_submits(tmp_path, monkeypatch, capsys):
     """The first submits spawn the workers: a signal among them is raised once all are made (a
     worker cut half-way through its start is not the pool's, escapes the teardown and prints
