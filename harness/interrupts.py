@@ -18,7 +18,8 @@ import contextlib
 import signal
 import threading
 
-__all__ = ["Interrupted", "handling_signals", "check", "raise_if_received", "deferred", "masked_for_children", "exit_status", "signal_name"]
+__all__ = ["Interrupted", "handling_signals", "check", "raise_if_received", "deferred", "masked_for_children",
+           "exit_status", "signal_name"]
 
 SIGNALS = (signal.SIGINT, signal.SIGTERM)
 _received: list[int] = []

@@ -23,8 +23,8 @@ import sys
 import time
 from concurrent.futures import Executor, ProcessPoolExecutor, ThreadPoolExecutor
 
-__all__ = ["process_pool", "stop_pool", "shutting_down", "map_blocks", "thread_map", "resolve_workers", "resolve_threads", "peak_rss_mb",
-           "pool_peak_rss_mb", "WorkerMemory"]
+__all__ = ["process_pool", "stop_pool", "shutting_down", "map_blocks", "thread_map", "resolve_workers",
+           "resolve_threads", "peak_rss_mb", "pool_peak_rss_mb", "WorkerMemory"]
 
 
 def resolve_workers(workers: int | None) -> int:
