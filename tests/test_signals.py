@@ -17,6 +17,7 @@ import stat
 import subprocess
 import sys
 import time
+from concurrent.futures import Executor, Future
 from pathlib import Path
 
 import pytest
@@ -280,29 +281,41 @@ def test_a_signal_replaced_by_a_c_extension_s_error_is_still_an_interrupt(tmp_pa
     assert not out.exists() and leftovers(out) == []
 
 
+class InterruptingExecutor(Executor):
+    """An executor whose first submit is hit by a SIGINT (its handler runs at once, inside the
+    submit), as a pool's first submits spawn its workers; it runs nothing (futures stay pending)."""
+
+    def __init__(self):
+        self.futures = []
+
+    def submit(self, fn, /, *args, **kwargs):
+        if not self.futures:
+            os.kill(os.getpid(), signal.SIGINT)
+        self.futures.append(Future())
+        return self.futures[-1]
+
+
 def test_map_blocks_raises_a_signal_among_its_submits_after_the_last():
     """``harness bench`` and ``harness paper`` submit their blocks through map_blocks: a signal
     inside the first submit (a pool's spawn) is raised once every block is submitted, and the
     blocks not yet running are cancelled."""
-    from concurrent.futures import Executor, Future
-
     from harness.interrupts import Interrupted, handling_signals
     from harness.localize.parallel import map_blocks
 
-    class Interrupting(Executor):
-        def __init__(self):
-            self.futures = []
-
-        def submit(self, fn, /, *args, **kwargs):
-            if not self.futures:
-                os.kill(os.getpid(), signal.SIGINT)  # its handler runs at once, inside this submit
-            self.futures.append(Future())
-            return self.futures[-1]
-
-    ex = Interrupting()
+    ex = InterruptingExecutor()
     with pytest.raises(Interrupted), handling_signals():
         map_blocks(abs, range(5), executor=ex)
     assert len(ex.futures) == 5 and all(f.cancelled() for f in ex.futures)
+
+
+def _lose_a_sigint() -> None:
+    """A SIGINT whose KeyboardInterrupt is lost, as when its handler runs inside a finalizer
+    or a C callback: only the signal's record (interrupts.check) is left."""
+    try:
+        os.kill(os.getpid(), signal.SIGINT)
+        time.sleep(1.0)
+    except KeyboardInterrupt:
+        pass
 
 
 @pytest.mark.slow
@@ -317,11 +330,7 @@ def test_a_signal_matplotlib_swallows_stops_the_run_at_the_next_figure(tmp_path,
 
     def swallowing(*args, **kwargs):
         drawn.append(1)
-        try:
-            os.kill(os.getpid(), signal.SIGINT)
-            time.sleep(1.0)
-        except KeyboardInterrupt:
-            pass
+        _lose_a_sigint()
         return real(*args, **kwargs)
 
     monkeypatch.setattr(harness.plots, "binned_errors", swallowing)
@@ -339,27 +348,15 @@ def test_a_signal_while_the_pool_starts_waits_for_the_submits(tmp_path, monkeypa
     """The first submits spawn the workers: a signal among them is raised once all are made (a
     worker cut half-way through its start is not the pool's, escapes the teardown and prints
     "EOFError: Ran out of input" on its own)."""
-    from concurrent.futures import Executor, Future
-
     import harness.run
     from harness.cli import main
 
-    class Interrupting(Executor):
-        calls = 0
-
-        def submit(self, fn, /, *args, **kwargs):
-            Interrupting.calls += 1
-            if Interrupting.calls == 1:
-                os.kill(os.getpid(), signal.SIGINT)  # its handler runs at once, inside this submit
-            f = Future()
-            f.set_result(None)
-            return f
-
-    monkeypatch.setattr(harness.run, "process_pool", lambda n: Interrupting())
+    ex = InterruptingExecutor()
+    monkeypatch.setattr(harness.run, "process_pool", lambda n: ex)
     (tmp_path / "small.yaml").write_text(SMALL)
     out = tmp_path / "run"
     assert main(["run", str(tmp_path / "small.yaml"), "--out", str(out), "--quiet", "--workers", "2"]) == 130
-    assert Interrupting.calls > 1  # the chunk's other tasks were submitted after the signal
+    assert len(ex.futures) > 1  # the chunk's other tasks were submitted after the signal
     err = capsys.readouterr().err.strip()
     assert err.splitlines() == [f"harness: interrupted (SIGINT); {out}/ is as it was before the run"], err
     assert not out.exists() and leftovers(out) == []
@@ -382,11 +379,7 @@ def test_a_swallowed_interrupt_still_stops_the_run(tmp_path, monkeypatch, capsys
     def swallowing(*args, **kwargs):
         calls.append(1)
         if len(calls) == 3:
-            try:  # what a finalizer running at the wrong moment does to the handler's exception
-                os.kill(os.getpid(), signal.SIGINT)
-                time.sleep(1.0)
-            except KeyboardInterrupt:
-                pass
+            _lose_a_sigint()
         return real(*args, **kwargs)
 
     monkeypatch.setattr(harness.run, "make_frames", swallowing)

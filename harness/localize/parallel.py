@@ -23,6 +23,8 @@ import sys
 import time
 from concurrent.futures import Executor, ProcessPoolExecutor, ThreadPoolExecutor
 
+from harness import interrupts
+
 __all__ = ["process_pool", "stop_pool", "shutting_down", "map_blocks", "thread_map", "resolve_workers",
            "resolve_threads", "peak_rss_mb", "pool_peak_rss_mb", "WorkerMemory"]
 
@@ -134,8 +136,6 @@ def shutting_down(pool: ProcessPoolExecutor | None):
     if pool is None:
         yield
         return
-    from harness import interrupts
-
     try:
         yield pool
     except BaseException:
@@ -200,8 +200,6 @@ def map_blocks(fn, items, *, executor: Executor | None = None, threads: int = 1)
     """
     if executor is None:
         return thread_map(fn, items, threads)
-    from harness import interrupts
-
     # As in harness run: a signal among the first submits (which spawn a pool's workers) is
     # raised once all are made, and workers start with the signals masked (_init_worker).
     futures = []
