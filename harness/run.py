@@ -272,7 +272,8 @@ def start_frames(batch: FrameBatch, *, scenario: Scenario, options: LocalizerOpt
         # Searched out to the farthest echo: where a cooperator sees a folded echo, the systems
         # together place it beyond max_range_m (dropped from the sets) instead of as a ghost.
         fixed_direct.update(detection="cfar", pfa=options.pfa, max_targets=options.max_targets,
-                            search_range_m=scenario.radar.max_echo_range_m)
+                            search_range_m=scenario.radar.max_echo_range_m,
+                            merge_coincident=options.duplicates == "drop")
     with profile("localization"):
         if executor is None:
             results = [estimate_task(fixed, (*arrays, k))[0] if kind == "est"

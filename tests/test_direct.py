@@ -396,16 +396,18 @@ def test_the_search_finds_no_peak_outside_the_field_of_view():
                         coop_xy=np.array([[8.0, -12.0]]), max_doa_rad=2.0, num_targets=1)
 
 
-def _replay_frame(name):
+def _replay_frame(name, **options):
     """A real frame saved from ``harness run`` (``tests/data/<name>``) through the default joint
-    estimator as the run calls it (CFAR at 1e-3, the pose it was drawn with, 150 m of echoes):
-    the file's arrays and the estimates."""
+    estimator as the run calls it (CFAR at 1e-3, the pose it was drawn with, 150 m of echoes,
+    the field of view where the file has one): the file's arrays and the estimates."""
     d = np.load(Path(__file__).with_name("data") / name)
     pose = PoseUncertainty(position_std_m=float(d["position_std_m"]), heading_std_rad=float(d["heading_std_rad"]),
                            clock_std_s=float(d["clock_std_s"]))
+    if "max_doa_rad" in d:
+        options.setdefault("max_doa_rad", float(d["max_doa_rad"]))
     est = direct_estimate([d["y_mono"][None], d["y_bi"][None]], [d["code_mono"], d["code_bi"]], bandwidth_hz=150e6,
                           radar_xy=d["radar_xy"], coop_xy=d["coop_xy"], broadside_rad=float(d["broadside_rad"]),
-                          detection="cfar", pfa=1e-3, max_targets=40, pose=pose, search_range_m=150.0)
+                          detection="cfar", pfa=1e-3, max_targets=40, pose=pose, search_range_m=150.0, **options)
     return d, est
 
 
@@ -437,6 +439,26 @@ def test_a_real_frame_whose_search_a_bistatic_leftover_owns_finds_the_radars_tar
     local = np.stack([est.range_m[0] * np.cos(est.doa_rad[0]), est.range_m[0] * np.sin(est.doa_rad[0])], -1)
     dist = np.nan_to_num(np.linalg.norm(local[None] - d["targets_local"][:, None], axis=-1), nan=np.inf)
     assert dist.min(1).max() < 0.5, dist.min(1)
+
+
+def test_two_detections_on_one_echo_are_refitted_as_one():
+    # One frame of dense_city (seed 1, t = 150.5 s, ego 186, 120 deg field of view): three cars
+    # 3.3 m apart across the lanes 31-32 m away, within one beamwidth, the cooperator 4 m
+    # beside the radar (its delays separate them no better). The fit put two atoms 0.02 m apart
+    # on the middle car, both 1.1 m off it; the run reports the stronger (the weaker is one
+    # echo's second atom, harness.localize.ghosts.joint_coincident): a 1.13 m error. Re-fitted
+    # without the weaker, every car is within 0.5 m: 2x the largest CRB of the seven cars the
+    # radar sees (0.25 m, the far one of the three; the reported pose is 0.1 m off).
+    d, est = _replay_frame("dense_city_stack_frame.npz")
+    n = est.count[0]
+    dist = np.linalg.norm(est.xy_m[0, :n][None] - d["targets_xy"][:, None], axis=-1)
+    assert dist.min(1).max() < 0.5, dist.min(1)
+    r, u = est.range_m[0, :n], np.sin(est.doa_rad[0, :n])
+    apart = (np.abs(r[:, None] - r[None]) >= 0.25 * 1.0) | (np.abs(u[:, None] - u[None]) >= 0.25 * 2.0 / 10)
+    assert (apart | np.eye(n, dtype=bool)).all()  # no two within a quarter cell (c / 2B = 1 m, 2 / N)
+    # as the fit left them, the pair is there
+    _, kept = _replay_frame("dense_city_stack_frame.npz", merge_coincident=False)
+    assert kept.count[0] == n + 1
 
 
 @pytest.mark.parametrize("n", [24, 80])

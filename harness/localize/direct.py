@@ -59,6 +59,7 @@ from harness.localize.estimate import (CFAR_BLOCK, DEFAULT_GRID, DEFAULT_MAX_TAR
                                        detection_count, fit_group_frames, grid_fft)
 from harness.localize.parallel import peak_rss_mb
 from harness.localize.geometry import radar_to_world, world_to_radar
+from harness.localize.ghosts import COINCIDENT_CELLS
 from harness.radar.signal import cis_powers, weighted_grams
 from harness.radar.waveform import SPEED_OF_LIGHT_M_S, code_spectrum
 from harness.scene.pose import PoseUncertainty, baseline_covariance
@@ -922,6 +923,7 @@ def direct_estimate(
     max_doa_rad: float | None = None,
     max_joint_iterations: int = 20,
     max_iterations: int = 30,
+    merge_coincident: bool = True,
 ) -> DirectEstimates:
     """Joint position-domain estimate of K targets from the mono- and S bi-static systems.
 
@@ -987,6 +989,11 @@ def direct_estimate(
         Default: the whole half plane.
     max_joint_iterations, max_iterations : int
         Levenberg-Marquardt step caps of the re-fits after each detection and of the last.
+    merge_coincident : bool
+        ``"cfar"``: where two detections lie within a quarter of a resolution cell of each
+        other in range and in sin(DOA) at once (one echo,
+        :func:`harness.localize.ghosts.joint_coincident`), the weaker is removed and the
+        frame re-fitted without it. ``False`` reports both as the fit left them.
 
     Returns
     -------
@@ -1064,7 +1071,8 @@ def direct_estimate(
         args = ([y[sl].astype(complex, copy=False) for y in ys], [sp if len(sp) == 1 else sp[sl] for sp in spectra],
                 q[sl], df, K, (m_tau, m_theta), folds)
         r[sl], u[sl], amp[sl], nv_out[sl], count[sl], info[sl], vec[sl] = _block(
-            *args, 1.0 / nv[sl], max_joint_iterations, max_iterations, pose, eta[sl] if cfar else None, u_max)
+            *args, 1.0 / nv[sl], max_joint_iterations, max_iterations, pose, eta[sl] if cfar else None, u_max,
+            merge_coincident)
         # Detection weighs the systems by the first guess; where the residuals show the noise
         # levels differ by more than 30x from it (e.g. no guess, one system 40 dB noisier:
         # its noise swamps the combined statistic), detect again under the estimated weights.
@@ -1077,7 +1085,7 @@ def direct_estimate(
             fr = np.arange(F)[sl][redo]
             r[fr], u[fr], amp[fr], nv_out[fr], count[fr], info[fr], vec[fr] = _block(
                 *sub, 1.0 / nv_out[fr], max_joint_iterations, max_iterations, pose, eta[fr] if cfar else None,
-                u_max)
+                u_max, merge_coincident)
     amp *= rms[:, :, None]
     nv_out *= rms**2
     order = np.argsort(-np.sqrt((np.abs(amp) ** 2 / nv_out[:, :, None]).sum(1)), axis=1, kind="stable")
@@ -1211,7 +1219,7 @@ def _residual_powers(joint, ys, r, u, amp, theta):
 
 
 def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, max_iterations, pose=None, eta=None,
-           u_max=1.0):
+           u_max=1.0, merge_coincident=True):
     """Successive detection in the position domain and joint re-fits, one block of frames.
 
     With ``eta`` (F, S + 2), the CFAR thresholds (:func:`search_threshold`),
@@ -1219,6 +1227,8 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
     detections; without, every frame extracts K. Returns r, u (F, K) (NaN beyond a frame's
     count), amplitudes (F, S + 1, K) (0 beyond), each system's noise estimate (F, S + 1) and
     the counts (F,). ``u_max``: the field of view (|sin DOA| <= u_max) searched.
+    ``merge_coincident`` (CFAR): two detections on one echo are re-fitted as one
+    (:func:`_merge_coincident`).
     """
     F, N = ys[0].shape[:2]
     m_tau, m_theta = grid
@@ -1503,6 +1513,9 @@ def _block(ys, spectra, q, df, K, grid, folds, weights, max_joint_iterations, ma
     if eta is None:
         _reseat_unresolved(joint, ys, grid, r, u, amp, theta, count, prior_used, max_iterations=max_iterations,
                            u_max=u_max)
+    elif merge_coincident:
+        _merge_coincident(joint, r, u, amp, theta, count, w_used, prior_used, eta,
+                          range_cell_m=dr_m * m_tau / ys[0].shape[2], num_antennas=N, max_iterations=max_iterations)
     # The maximum-likelihood weights are the inverse noise variances: re-estimate each
     # system's from its residual and polish the fit under them. Frames are fitted in groups
     # of equal counts.
@@ -1617,6 +1630,68 @@ def _reseat_unresolved(joint, ys, grid, r, u, amp, theta, count, prior_used, *, 
         better = cost2 < cost0
         g_idx = idx[better]
         r[g_idx, :n], u[g_idx, :n], amp[g_idx, :, :n], theta[g_idx] = r2[better], u2[better], a2[better], o2[better]
+
+
+def _merge_coincident(joint, r, u, amp, theta, count, weights, prior_scale, eta, *, range_cell_m: float,
+                      num_antennas: int, max_iterations: int, rounds: int = 3):
+    """Re-fit without the weaker of two detections on one echo where it is no detection, in place (CFAR).
+
+    Two atoms within :data:`~harness.localize.ghosts.COINCIDENT_CELLS` of a resolution cell in
+    range and in sin(DOA) at once are not two vehicles (:func:`harness.localize.ghosts.
+    joint_coincident` drops the weaker after the fit). Either the pair explains an echo the
+    model does not (metres of GNSS error: the radar's and the cooperator's delays place one
+    car apart), and the stronger atom sits where the radar sees the car; or it is a pair the
+    fit cannot tell apart, large amplitudes of opposite phase, that drags the stronger atom
+    off its echo: `dense_city`, seed 1, the middle car of three 3.3 m apart at 31 m was
+    fitted by two atoms 1.1 m off it, the weaker lowering the cost by 1.9 (units of the
+    noise: what an extra atom gains on noise alone); the stronger, reported, missed the car
+    by 1.2 m, and the re-fit without the weaker put the other 0.08 m from it. The re-fit is
+    kept where the cost rises by less than the frame's lowest CFAR threshold (``eta`` (F,
+    S + 2)): without the rest of the fit, the weaker atom would fail every test. Re-fitted
+    unconditionally, `junction`'s coop errors above 1 m rose 70 -> 76 (the first kind).
+    One atom a frame per round (the weakest of the frame's weaker partners), frames of equal
+    counts fitted together under the weights (``weights``, ``prior_scale``) of their last fit.
+    """
+    F, K = r.shape
+    cell_u = COINCIDENT_CELLS * 2.0 / num_antennas
+    slot = np.arange(K)
+    open_ = np.ones(F, dtype=bool)  # frames whose pairs may still merge
+    for _ in range(rounds):
+        total = np.einsum("fs,fsk->fk", weights, np.abs(amp) ** 2)
+        with np.errstate(invalid="ignore"):
+            close = ((np.abs(r[:, :, None] - r[:, None, :]) < COINCIDENT_CELLS * range_cell_m)
+                     & (np.abs(u[:, :, None] - u[:, None, :]) < cell_u))
+        # j (axis 2) weaker than i (axis 1); ties go to the earlier detection
+        weaker = close & ((total[:, None, :] < total[:, :, None])
+                          | ((total[:, None, :] == total[:, :, None]) & (slot[None, :, None] < slot[None, None, :])))
+        drop = weaker.any(axis=1) & open_[:, None]
+        frames = np.flatnonzero(drop.any(axis=1))
+        if frames.size == 0:
+            return
+        j = np.argmin(np.where(drop[frames], total[frames], np.inf), axis=1)
+        # the dropped slot to the end, the others in their order
+        order = np.argsort(slot[None, :] == j[:, None], axis=1, kind="stable")
+        r2, u2 = np.take_along_axis(r[frames], order, 1), np.take_along_axis(u[frames], order, 1)
+        a2, th2 = np.take_along_axis(amp[frames], order[:, None], 2), theta[frames].copy()
+        n_old = count[frames]
+        for end in (n_old - 1, K - 1):  # the vacated slot and the dropped atom
+            r2[np.arange(frames.size), end] = u2[np.arange(frames.size), end] = np.nan
+            a2[np.arange(frames.size), :, end] = 0.0
+        rise = np.empty(frames.size)
+        for n in np.unique(n_old):
+            g = np.flatnonzero(n_old == n)
+            idx = frames[g]
+            sub = joint.take(idx)
+            sub.weights, sub.prior_scale = weights[idx], prior_scale[idx]
+            before = _fit(sub, r[idx, :n], u[idx, :n], amp[idx, :, :n], theta[idx], iterations=0)[-1]
+            r2[g, :n - 1], u2[g, :n - 1], a2[g, :, :n - 1], th2[g], after = _fit(
+                sub, r2[g, :n - 1], u2[g, :n - 1], a2[g, :, :n - 1], th2[g], iterations=max_iterations)
+            rise[g] = after - before
+        ok = rise < np.min(eta[frames], axis=1)
+        acc = frames[ok]
+        r[acc], u[acc], amp[acc], theta[acc] = r2[ok], u2[ok], a2[ok], th2[ok]
+        count[acc] -= 1
+        open_[frames[~ok]] = False
 
 
 def _calibration(joint, r, u, amp, theta):
