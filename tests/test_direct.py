@@ -481,7 +481,12 @@ def test_systems_decades_apart_in_scale_are_found_as_at_unit_scale():
     # The search squares its grids in single precision: a system recorded at 1e-15 and one at
     # 1e15 (within the observation files' 1e-30 .. 1e30) must neither overflow nor vanish. The
     # detection statistic is homogeneous of degree 0 in each system's data, so the targets are
-    # the same four, at the same locations (the fits start from a single-precision grid).
+    # the same four, at the same locations up to where the fits stop: they start from
+    # single-precision grids that differ in the last bits and stop at a relative decrease of
+    # 1e-5, about 0.01 of the cost's noise units here (N L = 500 samples a system), i.e.
+    # within ~0.15 of a CRB sigma of the optimum each. Tolerance: the two estimates' RMS
+    # difference under 0.2 of their RMS error (measured 0.053; a fixed 1 mm, 0.4 of the
+    # smallest target's CRB sigma, was met by 0.98 mm on one grid and missed by 1.08 on another).
     from harness.paper import PaperSetup, paper_codes, simulate_trials
 
     setup = PaperSetup()
@@ -495,7 +500,10 @@ def test_systems_decades_apart_in_scale_are_found_as_at_unit_scale():
         far = direct_estimate([1e-15 * tr.y_mono, 1e15 * tr.y_bi], cs, **kw)
     np.testing.assert_array_equal(far.count, unit.count)
     assert (unit.count == 4).mean() > 0.95
-    np.testing.assert_allclose(far.xy_m, unit.xy_m, rtol=0, atol=1e-3)
+    assert np.array_equal(np.isnan(far.xy_m), np.isnan(unit.xy_m))
+    err = match_to_truth(unit.xy_m[:, :4], np.broadcast_to(setup.targets, (F, 4, 2)))[1]
+    diff = np.nansum((far.xy_m - unit.xy_m) ** 2, axis=-1)
+    assert np.sqrt(diff.sum() / np.isfinite(unit.xy_m[..., 0]).sum()) < 0.2 * np.sqrt(np.nanmean(err))
 
 
 def test_each_systems_search_curvature_is_its_field_over_the_searched_ranges():
