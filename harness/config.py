@@ -219,7 +219,8 @@ class LocalizerConfig:
                         method=True)
     grid: tuple[int, int] | None = _f(None, "FFT search grid (M_tau, M_theta), at least "
                                             "(code_length, num_antennas); null = the "
-                                            "estimator's default (fft 256 x 256, nomp 128 x 32), "
+                                            "estimator's default (fft 256 x 256, nomp 128 x 32; "
+                                            "the direct estimator's search 96 x 24), "
                                             "grown by powers of two where the code or array "
                                             "is larger", ge=1)
     association: str = _f("hungarian", "mono/bi association: exhaustive, greedy, hungarian, gnn",
@@ -627,7 +628,7 @@ def _check_cross(sc: Scenario) -> None:
             DEFAULT_GRID = {}
         # the default grid grows with the code and the array (default_grid): past the cells limit
         # the user chooses
-        for method in dict.fromkeys((sc.localizer.estimator, "nomp")):  # nomp's: the direct estimator's
+        for method in dict.fromkeys((sc.localizer.estimator, "direct")):
             if method not in DEFAULT_GRID:
                 continue
             default = default_grid(method, sc.radar.code_length, sc.radar.num_antennas)

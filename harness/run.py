@@ -253,7 +253,7 @@ def start_frames(batch: FrameBatch, *, scenario: Scenario, options: LocalizerOpt
             if k == 0 or s_f == 0:
                 continue
             step = direct_block_frames(int(k), 1 + s_f, detection=options.detection, folds=folds,
-                                       grid=options.grid or default_grid("nomp", L, radar.num_antennas))
+                                       grid=options.grid or default_grid("direct", L, radar.num_antennas))
             for i in range(0, idx.size, step):
                 f = idx[i : i + step]
                 tasks.append(("direct", "coop", f, int(k), (list(y_all[f, : 1 + s_f].swapaxes(0, 1)),

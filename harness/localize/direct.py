@@ -78,7 +78,7 @@ _SINGLE_ITERATIONS = 20
 
 
 #: Bytes of a CFAR block's cell maps (:func:`_bi_cell_maps`, 12 bytes per polar cell and
-#: cooperator: 144 KiB a frame at the defaults, three windows of 128 x 32 cells). A block
+#: cooperator: 84 KiB a frame at the defaults, three windows of 96 x 24 cells). A block
 #: has at most :data:`harness.localize.estimate.CFAR_BLOCK` frames: beyond, the per-call
 #: overhead is already amortised (rush_hour's frames, one process: 139, 250, 378 and 374
 #: frames/s at 31, 128, 512 and 2048).
@@ -103,12 +103,12 @@ def direct_block_frames(num_targets: int, num_systems: int = 2, *, detection: st
     ``"known"``: :func:`harness.localize.estimate.block_frames` of ``(S + 1) K`` targets: the
     joint fits' normal matrices grow as K^2 per frame. ``"cfar"``: K is only the cap and most
     frames stop far below it, so the block is sized by the search's cell maps of ``folds``
-    windows of ``grid`` (default the ``nomp`` grid), at most :data:`CFAR_BLOCK`; the fits
+    windows of ``grid`` (default the ``direct`` grid), at most :data:`CFAR_BLOCK`; the fits
     within go in groups of bounded memory whatever the counts (:func:`_fit`).
     """
     if detection != "cfar":
         return block_frames(max(int(num_targets), 1) * max(int(num_systems), 1))
-    m_tau, m_theta = DEFAULT_GRID["nomp"] if grid is None else grid
+    m_tau, m_theta = DEFAULT_GRID["direct"] if grid is None else grid
     per_frame = 12 * max(int(folds), 1) * m_tau * m_theta * max(int(num_systems) - 1, 1)
     return int(max(16, min(CFAR_BLOCK, _SEARCH_BYTES // per_frame)))
 
@@ -963,7 +963,7 @@ def direct_estimate(
         are detected again under the estimated ones.
     grid : (M_tau, M_theta), optional
         FFT grid of every system (the range cells are the mono-static delay cells);
-        default the ``nomp`` grid.
+        default ``DEFAULT_GRID["direct"]`` (:func:`~harness.localize.estimate.default_grid`).
     pose : PoseUncertainty, optional
         How far the reported geometry (``radar_xy``, ``coop_xy``, ``broadside_rad``) and the
         cooperators' clocks may be off (:mod:`harness.scene.pose`). Each bi-static delay of
@@ -1027,7 +1027,7 @@ def direct_estimate(
     cfar, K = detection_count(detection, num_targets=num_targets, pfa=pfa, max_targets=max_targets)
     if pose is not None and not isinstance(pose, PoseUncertainty):
         raise TypeError(f"pose must be a PoseUncertainty or None, got {type(pose).__name__}")
-    m_tau, m_theta = (default_grid("nomp", max(y.shape[2] for y in ys), N) if grid is None
+    m_tau, m_theta = (default_grid("direct", max(y.shape[2] for y in ys), N) if grid is None
                       else (int(grid[0]), int(grid[1])))
     if m_tau < max(y.shape[2] for y in ys) or m_theta < N:
         raise ValueError(f"grid (M_tau, M_theta) must be at least (L, N), got {(m_tau, m_theta)}")

@@ -57,8 +57,10 @@ DETECTIONS: tuple[str, ...] = ("known", "cfar")
 #: (coop Pd 0.945 there, 0.958 with a cap of 32); a frame pays only for what it detects.
 DEFAULT_MAX_TARGETS = 40
 #: Default (M_tau, M_theta) per estimator: the paper's fine grid; for nomp about 3x oversampled
-#: (L = 50, N = 10), which refines to the CRB as well as a fine grid does (README).
-DEFAULT_GRID: dict[str, tuple[int, int]] = {"fft": (256, 256), "nomp": (128, 32)}
+#: (L = 50, N = 10), which refines to the CRB as well as a fine grid does (README); the joint
+#: estimator's search (harness.localize.direct) about 2x: its peaks are only starts, placed
+#: between cells and tested at the interpolated location, then refined.
+DEFAULT_GRID: dict[str, tuple[int, int]] = {"fft": (256, 256), "nomp": (128, 32), "direct": (96, 24)}
 #: The (L, N) the default grids are sized for (the paper's code length and array).
 GRID_REFERENCE = (50, 10)
 #: Frames processed together: a block's arrays (a few MB) stay in cache, and results do not
