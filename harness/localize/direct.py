@@ -59,7 +59,7 @@ from harness.localize.estimate import (CFAR_BLOCK, DEFAULT_GRID, DEFAULT_MAX_TAR
                                        detection_count, fit_group_frames, grid_fft)
 from harness.localize.parallel import peak_rss_mb
 from harness.localize.geometry import radar_to_world, world_to_radar
-from harness.localize.ghosts import COINCIDENT_CELLS
+from harness.localize.ghosts import joint_coincident
 from harness.radar.signal import cis_powers, weighted_grams
 from harness.radar.waveform import SPEED_OF_LIGHT_M_S, code_spectrum
 from harness.scene.pose import PoseUncertainty, baseline_covariance
@@ -1638,7 +1638,7 @@ def _merge_coincident(joint, r, u, amp, theta, count, weights, prior_scale, eta,
 
     Two atoms within :data:`~harness.localize.ghosts.COINCIDENT_CELLS` of a resolution cell in
     range and in sin(DOA) at once are not two vehicles (:func:`harness.localize.ghosts.
-    joint_coincident` drops the weaker after the fit). Either the pair explains an echo the
+    joint_coincident`, the same rule, drops the weaker after the fit). Either the pair explains an echo the
     model does not (metres of GNSS error: the radar's and the cooperator's delays place one
     car apart), and the stronger atom sits where the radar sees the car; or it is a pair the
     fit cannot tell apart, large amplitudes of opposite phase, that drags the stronger atom
@@ -1653,30 +1653,26 @@ def _merge_coincident(joint, r, u, amp, theta, count, weights, prior_scale, eta,
     counts fitted together under the weights (``weights``, ``prior_scale``) of their last fit.
     """
     F, K = r.shape
-    cell_u = COINCIDENT_CELLS * 2.0 / num_antennas
     slot = np.arange(K)
     open_ = np.ones(F, dtype=bool)  # frames whose pairs may still merge
     for _ in range(rounds):
-        total = np.einsum("fs,fsk->fk", weights, np.abs(amp) ** 2)
-        with np.errstate(invalid="ignore"):
-            close = ((np.abs(r[:, :, None] - r[:, None, :]) < COINCIDENT_CELLS * range_cell_m)
-                     & (np.abs(u[:, :, None] - u[:, None, :]) < cell_u))
-        # j (axis 2) weaker than i (axis 1); ties go to the earlier detection
-        weaker = close & ((total[:, None, :] < total[:, :, None])
-                          | ((total[:, None, :] == total[:, :, None]) & (slot[None, :, None] < slot[None, None, :])))
-        drop = weaker.any(axis=1) & open_[:, None]
+        power = np.abs(amp) ** 2 * weights[:, :, None]
+        with np.errstate(invalid="ignore"):  # NaN beyond a frame's count
+            doa = np.arcsin(u)
+        drop = joint_coincident(r, doa, power, num_antennas=num_antennas, range_cell_m=range_cell_m) & open_[:, None]
         frames = np.flatnonzero(drop.any(axis=1))
         if frames.size == 0:
             return
-        j = np.argmin(np.where(drop[frames], total[frames], np.inf), axis=1)
+        j = np.argmin(np.where(drop[frames], power[frames].sum(axis=1), np.inf), axis=1)
         # the dropped slot to the end, the others in their order
         order = np.argsort(slot[None, :] == j[:, None], axis=1, kind="stable")
         r2, u2 = np.take_along_axis(r[frames], order, 1), np.take_along_axis(u[frames], order, 1)
         a2, th2 = np.take_along_axis(amp[frames], order[:, None], 2), theta[frames].copy()
         n_old = count[frames]
+        rows = np.arange(frames.size)
         for end in (n_old - 1, K - 1):  # the vacated slot and the dropped atom
-            r2[np.arange(frames.size), end] = u2[np.arange(frames.size), end] = np.nan
-            a2[np.arange(frames.size), :, end] = 0.0
+            r2[rows, end] = u2[rows, end] = np.nan
+            a2[rows, :, end] = 0.0
         rise = np.empty(frames.size)
         for n in np.unique(n_old):
             g = np.flatnonzero(n_old == n)
